@@ -1,0 +1,9 @@
+//! signloom: a desktop editor for sign-language transcribers.
+//!
+//! The library is one pipeline of pure functions between plain values (see
+//! `docs/architecture.md`): HamNoSys text → [`notation`] AST → [`phonology`] sign model →
+//! [`synth`] animation on an [`avatar`], with [`sigml`] as the exchange format,
+//! [`lexicon`] as the store, and [`render`], [`export`] and [`metrics`] as consumers.
+//! The editor ([`app`]) re-runs the pipeline on every edit.
+
+pub mod notation;

@@ -1,0 +1,12 @@
+//! HamNoSys 4 notation: the symbol table, ASCII name entry, diagnostics, and (in the parser
+//! files) the typed sign AST with symbol spans, its parser and its printer.
+//!
+//! Positions are symbol indices (one HamNoSys character is one symbol), so a span means the
+//! same thing in the PUA text, in a name list and in a SiGML `hamnosys_manual` element list.
+
+pub mod diagnostic;
+pub mod names;
+pub mod symbols;
+
+pub use diagnostic::{Diagnostic, Severity, Span};
+pub use symbols::{Category, NameMatch, Symbol};
