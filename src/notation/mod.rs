@@ -6,7 +6,9 @@
 
 pub mod diagnostic;
 pub mod names;
+pub mod parse;
 pub mod symbols;
 
 pub use diagnostic::{Diagnostic, Severity, Span};
+pub use parse::{Parsed, parse};
 pub use symbols::{Category, NameMatch, Symbol};

@@ -75,19 +75,46 @@ fn lookup(name: &str) -> Option<NameMatch> {
     })
 }
 
-/// Up to three canonical names that contain `name` (without its `ham` prefix), for the message.
+/// Up to three canonical names closest to `name` (edit distance, ignoring the `ham` prefix and
+/// letter case), for the message. Typos in real files are usually one or two letters off
+/// (`hamindxfinger`) or drop a digit (`hampinchopen`).
 fn suggestions(name: &str) -> Vec<String> {
     let needle = name.to_ascii_lowercase();
     let needle = needle.trim_start_matches("ham");
     if needle.len() < 3 {
         return Vec::new();
     }
-    symbols::all()
+    let limit = (needle.len() / 3).max(2);
+    let mut scored: Vec<(usize, &'static str)> = symbols::all()
         .iter()
-        .filter(|s| s.name.contains(needle) || needle.contains(s.name.trim_start_matches("ham")))
+        .map(|s| {
+            let candidate = s.name.trim_start_matches("ham").to_ascii_lowercase();
+            (edit_distance(needle, &candidate), s.name)
+        })
+        .filter(|&(distance, _)| distance <= limit)
+        .collect();
+    scored.sort();
+    scored
+        .into_iter()
         .take(3)
-        .map(|s| s.name.to_string())
+        .map(|(_, name)| name.to_string())
         .collect()
+}
+
+/// Levenshtein distance over bytes (symbol names are ASCII).
+fn edit_distance(a: &str, b: &str) -> usize {
+    let b = b.as_bytes();
+    let mut row: Vec<usize> = (0..=b.len()).collect();
+    for (i, ca) in a.bytes().enumerate() {
+        let mut diagonal = row[0];
+        row[0] = i + 1;
+        for (j, &cb) in b.iter().enumerate() {
+            let substitution = diagonal + usize::from(ca != cb);
+            diagonal = row[j + 1];
+            row[j + 1] = substitution.min(row[j] + 1).min(diagonal + 1);
+        }
+    }
+    row[b.len()]
 }
 
 #[cfg(test)]
@@ -128,6 +155,12 @@ mod tests {
             "{:?}",
             error.expected
         );
+    }
+
+    #[test]
+    fn typos_get_the_nearest_names() {
+        let read = from_names("hamindxfinger");
+        assert_eq!(read.diagnostics[0].expected[0], "hamindexfinger");
     }
 
     #[test]
