@@ -1,5 +1,31 @@
-//! The `signloom` program: the editor, and the command line for batch work (see docs/cli.md).
+//! The `signloom` program: with no subcommand, the editor; otherwise the batch command line
+//! whose forms are the contract in docs/cli.md.
+//!
+//! Exit status: 0 success (warnings allowed), 1 some input had errors (the rest was still
+//! processed), 2 the command could not run.
 
-fn main() {
-    println!("signloom {}", env!("CARGO_PKG_VERSION"));
+mod cli;
+
+use clap::Parser;
+use std::path::PathBuf;
+use std::process::ExitCode;
+
+/// signloom: HamNoSys 4 and SiGML editor with a synthesized signing avatar.
+#[derive(Parser)]
+#[command(name = "signloom", version, about)]
+struct Args {
+    /// A .sigml file, a HamNoSys text file, or a lexicon database to open in the editor.
+    file: Option<PathBuf>,
+}
+
+fn main() -> ExitCode {
+    let args = Args::parse();
+    let outcome = cli::editor::run(args.file);
+    match outcome {
+        Ok(status) => status.into(),
+        Err(error) => {
+            eprintln!("signloom: {error:#}");
+            cli::Status::CouldNotRun.into()
+        }
+    }
 }
