@@ -6,7 +6,7 @@
 
 mod cli;
 
-use clap::Parser;
+use clap::{Parser, Subcommand};
 use std::path::PathBuf;
 use std::process::ExitCode;
 
@@ -16,11 +16,23 @@ use std::process::ExitCode;
 struct Args {
     /// A .sigml file, a HamNoSys text file, or a lexicon database to open in the editor.
     file: Option<PathBuf>,
+    #[command(subcommand)]
+    command: Option<Command>,
+}
+
+/// The batch commands.
+#[derive(Subcommand)]
+enum Command {
+    /// Show or re-derive an avatar (measurements, joints, sites, neutral space).
+    Avatar(cli::avatar::AvatarArgs),
 }
 
 fn main() -> ExitCode {
     let args = Args::parse();
-    let outcome = cli::editor::run(args.file);
+    let outcome = match args.command {
+        None => cli::editor::run(args.file),
+        Some(Command::Avatar(command)) => cli::avatar::run(command),
+    };
     match outcome {
         Ok(status) => status.into(),
         Err(error) => {

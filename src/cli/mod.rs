@@ -1,5 +1,6 @@
 //! The subcommands of the `signloom` binary, one file each.
 
+pub mod avatar;
 pub mod editor;
 
 use std::process::ExitCode;
