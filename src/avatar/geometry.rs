@@ -320,10 +320,10 @@ impl Builder<'_> {
             "chest",
             "vt6",
             Shape::Ellipsoid {
-                centre: Vec3::new(mid_x, 1.355 * vertical, front_of_spine(0.08)),
+                centre: Vec3::new(mid_x, 1.335 * vertical, front_of_spine(0.08)),
                 radii: Vec3::new(
                     half_shoulder * CHEST_HALF_WIDTH_PER_HALF_SHOULDER,
-                    0.175 * vertical,
+                    0.16 * vertical,
                     depth,
                 ),
             },

@@ -62,9 +62,10 @@ pub const NEUTRAL_FOREARMS: f32 = 1.0;
 /// Near: 0.7 forearm lengths, which on the default body is 3 cm in front of the chest
 /// surface — close, without contact.
 pub const NEAR_FOREARMS: f32 = 0.7;
-/// Far: 1.5 forearm lengths, about three quarters of the full reach of the default arm
-/// (upper arm + forearm = 2.1 forearms), so the elbow stays slightly bent.
-pub const FAR_FOREARMS: f32 = 1.5;
+/// Far: 1.4 forearm lengths, two thirds of the arm's full length (upper arm + forearm =
+/// 2.1 forearms) in depth; the farthest corner (below the stomach, beside, far) is then
+/// just within reach once the clavicle protracts (≈ 5 cm, reference §3.3).
+pub const FAR_FOREARMS: f32 = 1.4;
 /// Lateral step between grid columns, in half shoulder spacings: `at` lies straight in front
 /// of the shoulder joint, `beside` one more step out. (The incumbent player uses 0.8.)
 pub const LATERAL_STEP_HALF_SHOULDERS: f32 = 1.0;

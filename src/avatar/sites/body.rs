@@ -25,6 +25,9 @@ const UPPER_LOWER_SPLIT: f32 = 0.035;
 const LIP_THICKNESS: f32 = 0.045;
 /// The tongue, shown between the lips, sits half a lip thickness behind the lip surface.
 const TONGUE_BEHIND_LIPS: f32 = LIP_THICKNESS / 2.0;
+/// The neck site's height, as a fraction of the way from the shoulder joints up to the chin:
+/// the Adam's apple (≈ 1.50 m on the default body).
+const NECK_HEIGHT_FRACTION: f32 = 0.6;
 /// Trunk `at` positions lie half-way between the midline and the shoulder joint (on the
 /// default body 98 mm from the midline: the nipple line, thelion x ≈ 83–92 mm).
 const TRUNK_AT_FRACTION_OF_HALF_SHOULDER: f32 = 0.5;
@@ -56,8 +59,10 @@ impl Context<'_> {
         self.top - depth * self.m.head_height
     }
 
-    fn head_shapes(&self) -> [Shape; 2] {
-        [self.shape("cranium"), self.shape("jaw")]
+    /// The surfaces that make up the face, nose included (the bridge of the nose lies between
+    /// the eyes).
+    fn head_shapes(&self) -> [Shape; 3] {
+        [self.shape("cranium"), self.shape("jaw"), self.shape("nose")]
     }
 
     fn face(&self, x: f32, y: f32) -> SurfacePoint {
@@ -391,8 +396,8 @@ fn neck(out: &mut SiteBuilder<'_>, ctx: &Context<'_>) {
     let chin_y = ctx.head_y(CHIN_DEPTH);
     let shoulder_y =
         (ctx.skeleton.centre_of("l_shoulder").y + ctx.skeleton.centre_of("r_shoulder").y) / 2.0;
-    // Half-way between the chin and the shoulders: the Adam's apple on the default body.
-    let s = surface::capsule_fraction_at_height(&neck, (chin_y + shoulder_y) / 2.0);
+    let neck_y = shoulder_y + NECK_HEIGHT_FRACTION * (chin_y - shoulder_y);
+    let s = surface::capsule_fraction_at_height(&neck, neck_y);
     let around = |x: f32| {
         let dx = x - ctx.mid_x;
         let lateral = if dx.abs() < 1e-6 { 0.0 } else { dx.signum() };
@@ -483,7 +488,18 @@ fn trunk(out: &mut SiteBuilder<'_>, ctx: &Context<'_>) {
     // Top of the shoulders: on each upper arm's rounded top (carried by the scapula so that
     // it does not swing with the arm); the centre is the top of the chest below the neck.
     let top_y = s + upper_arm_radius;
-    let ((centre, normal), parent) = on_torso(ctx.mid_x, top_y, true);
+    let neck = ctx.shape("neck");
+    let neck_front = surface::capsule_side(
+        &neck,
+        surface::capsule_fraction_at_height(&neck, top_y),
+        Vec3::Z,
+    );
+    let ((torso_front, torso_normal), torso_parent) = on_torso(ctx.mid_x, top_y, true);
+    let ((centre, normal), parent) = if neck_front.0.z > torso_front.z {
+        (neck_front, "vc4")
+    } else {
+        ((torso_front, torso_normal), torso_parent)
+    };
     out.push_on(
         BodyLocation::ShoulderTop.site_name(Lateral::Centre),
         parent,

@@ -18,10 +18,9 @@ use glam::Vec3;
 const MID_SEGMENT: f32 = 0.5;
 /// Nail and pad sit over the middle of the nail bed, 60 % of the way along the distal phalanx.
 const NAIL_ALONG_DISTAL: f32 = 0.6;
-/// The ball of the thumb: on the palm face, this fraction of the palm's half-width towards the
-/// thumb and of its half-length towards the wrist.
-const THUMBBALL_RADIAL_SHIFT: f32 = 0.55;
-const THUMBBALL_PROXIMAL_SHIFT: f32 = 0.5;
+/// The thumb side of the hand: the radial edge along the index metacarpal, this fraction of
+/// the palm's half-length towards the knuckles (the proximal half is the ball of the thumb).
+const THUMBSIDE_DISTAL_SHIFT: f32 = 0.6;
 
 pub(super) fn derive(
     out: &mut SiteBuilder<'_>,
@@ -141,18 +140,22 @@ fn hand(out: &mut SiteBuilder<'_>, _skeleton: &Skeleton, geometry: &BodyGeometry
         (HandLocation::PinkySide, Surface::Ulnar),
     ];
     for (location, surface) in faces {
-        let (point, normal) = surface::box_face(&palm, hand_surface(side, surface), Vec3::ZERO);
+        let shift = if location == HandLocation::ThumbSide {
+            Vec3::new(0.0, -THUMBSIDE_DISTAL_SHIFT * half_extents.y, 0.0)
+        } else {
+            Vec3::ZERO
+        };
+        let (point, normal) = surface::box_face(&palm, hand_surface(side, surface), shift);
         out.push_on(location.site_name(side), &hand_parent, point, normal);
     }
-    let shift = Vec3::new(
-        0.0,
-        THUMBBALL_PROXIMAL_SHIFT * half_extents.y,
-        THUMBBALL_RADIAL_SHIFT * half_extents.z,
-    );
-    let (point, normal) = surface::box_face(&palm, hand_surface(side, Surface::Palmar), shift);
+    // The ball of the thumb is the thenar capsule's palm side; it moves with the thumb's
+    // metacarpal (opposition).
+    let thenar = shape(geometry, &format!("{p}digit1_metacarpal"));
+    let (point, normal) =
+        surface::capsule_side(&thenar, MID_SEGMENT, hand_surface(side, Surface::Palmar));
     out.push_on(
         HandLocation::ThumbBall.site_name(side),
-        &hand_parent,
+        &format!("{p}carpometacarpal_1"),
         point,
         normal,
     );
@@ -221,6 +224,7 @@ fn digit_sites(
     // The segment that carries the `side` sites: the middle phalanx, or the thumb's proximal.
     let side_segment = segment(segment_names[segment_names.len() - 2]);
     let index_base = skeleton.centre_of(&format!("{p}metacarpophalangeal_2"));
+    let palm = shape(geometry, &format!("{p}palm"));
     let frame_of = |shape: &Shape| {
         let Shape::Capsule { a, b, .. } = *shape else {
             unreachable!("phalanges are capsules")
@@ -273,6 +277,7 @@ fn digit_sites(
         let frame = frame_of(seg);
         for surface in part.surfaces().iter().copied() {
             let (point, normal) = surface::capsule_side(seg, 0.0, frame.direction(surface));
+            let point = surface::out_of_box(&palm, point, normal);
             out.push_on(
                 part.site_name(side, digit, Some(surface)),
                 parent,

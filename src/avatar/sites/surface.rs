@@ -104,3 +104,28 @@ pub(super) fn box_face(shape: &Shape, face: Vec3, shift: Vec3) -> SurfacePoint {
     let along = (shift - face * face.dot(shift)).clamp(-half_extents, half_extents);
     (centre + face * face.abs().dot(half_extents) + along, face)
 }
+
+/// Moves `point` along unit `direction` until it leaves a box (unchanged if it is outside):
+/// for knuckle sites, whose finger capsule starts inside the thicker palm.
+pub(super) fn out_of_box(shape: &Shape, point: Vec3, direction: Vec3) -> Vec3 {
+    let Shape::Box {
+        centre,
+        half_extents,
+    } = *shape
+    else {
+        return point;
+    };
+    if shape.signed_distance(point) >= 0.0 {
+        return point;
+    }
+    let local = point - centre;
+    let exit = (0..3)
+        .filter(|&axis| direction[axis].abs() > 1e-6)
+        .map(|axis| (half_extents[axis] * direction[axis].signum() - local[axis]) / direction[axis])
+        .fold(f32::INFINITY, f32::min);
+    if exit.is_finite() {
+        point + direction * exit
+    } else {
+        point
+    }
+}
