@@ -23,7 +23,7 @@ pub enum AvatarError {
         source: std::io::Error,
     },
     /// The file's content is wrong at a known place.
-    #[error("{file}:{line}: {field}: {message}")]
+    #[error("{file}:{line}: {message}")]
     Invalid {
         /// The file (as given, or `built-in:NAME`).
         file: String,
@@ -31,7 +31,7 @@ pub enum AvatarError {
         line: usize,
         /// The field, as a dotted path (`measurements.forearm`, `sites.chin_left.parent`).
         field: String,
-        /// What is wrong.
+        /// What is wrong, naming the field (`site `chin`: parent joint …`).
         message: String,
     },
     /// `--avatar NAME` named no known avatar.

@@ -87,7 +87,7 @@ pub fn parse(source: &str, file: &str) -> Result<Loaded, AvatarError> {
             "",
             "name",
             "name".into(),
-            "the avatar needs a name".into(),
+            "field `name`: the avatar needs a name".into(),
         ));
     }
     raw.measurements.validate().map_err(|(name, message)| {
@@ -270,7 +270,14 @@ fn field_at(source: &str, offset: usize) -> String {
     if let Some(key) = key_of(line) {
         path.push(key.to_string());
         let before = &line[..offset - line_start];
-        if let Some(brace) = before.find('{') {
+        let here = &line[offset - line_start..];
+        let key_here = here
+            .split_once('=')
+            .map(|(k, _)| k.trim())
+            .filter(|k| !k.is_empty() && k.bytes().all(|b| b.is_ascii_alphanumeric() || b == b'_'));
+        if let (Some(key), true) = (key_here, before.contains('{')) {
+            path.push(key.to_string());
+        } else if let Some(brace) = before.find('{') {
             let inner = &before[brace + 1..];
             if let Some(inner_key) = inner.rsplit(',').next().and_then(key_of) {
                 path.push(inner_key.to_string());

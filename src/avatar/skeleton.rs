@@ -311,7 +311,15 @@ impl Skeleton {
     pub fn similar_names(&self, name: &str) -> Vec<&'static str> {
         let mut scored: Vec<(usize, &'static str)> = self
             .joint_names()
-            .map(|candidate| (edit_distance(name, candidate), candidate))
+            .map(|candidate| {
+                // A truncated name (`skul` for `skullbase`) is as good as a one-letter typo.
+                let distance = if candidate.starts_with(name) && !name.is_empty() {
+                    1
+                } else {
+                    edit_distance(name, candidate)
+                };
+                (distance, candidate)
+            })
             .filter(|&(distance, candidate)| distance <= candidate.len().max(name.len()) / 2)
             .collect();
         scored.sort();
