@@ -1,0 +1,68 @@
+//! Avatar costs the editor pays on every edit or frame: forward kinematics of a full pose
+//! (target ≤ 5 µs), world positions of every site, and loading / deriving an avatar.
+
+use criterion::{Criterion, criterion_group, criterion_main};
+use glam::Quat;
+use signloom::avatar::{self, Avatar, AvatarSource, BUILT_IN, Measurements, Pose, WorldPose};
+use std::hint::black_box;
+
+/// A non-trivial pose: every joint turned a little about a different axis.
+fn full_pose(avatar: &Avatar) -> Pose {
+    let skeleton = &avatar.skeleton;
+    let mut pose = Pose::rest(skeleton);
+    for (index, joint) in skeleton.joints().iter().enumerate() {
+        let angle = 0.05 + 0.01 * index as f32;
+        let axis = glam::Vec3::new((index % 3) as f32, 1.0, (index % 5) as f32).normalize();
+        pose.set_rotation(
+            skeleton.joint(joint.name).expect("own joint"),
+            Quat::from_axis_angle(axis, angle),
+        );
+    }
+    pose
+}
+
+fn bench(c: &mut Criterion) {
+    let avatar = avatar::default_avatar();
+    let pose = full_pose(&avatar);
+    c.bench_function("avatar_fk_full_pose", |b| {
+        b.iter(|| black_box(avatar.skeleton.forward_kinematics(black_box(&pose))))
+    });
+    let mut world = WorldPose {
+        orientations: Vec::new(),
+        positions: Vec::new(),
+        end_sites: Vec::new(),
+    };
+    c.bench_function("avatar_fk_full_pose_into_buffer", |b| {
+        b.iter(|| {
+            avatar
+                .skeleton
+                .forward_kinematics_into(black_box(&pose), &mut world);
+            black_box(&world);
+        })
+    });
+    let posed = avatar.skeleton.forward_kinematics(&pose);
+    c.bench_function("avatar_all_site_positions", |b| {
+        b.iter(|| {
+            for site in avatar.sites.iter() {
+                black_box(site.world(black_box(&posed)));
+            }
+        })
+    });
+    c.bench_function("avatar_load_builtin_default", |b| {
+        b.iter(|| {
+            black_box(avatar::load_source(&AvatarSource::BuiltIn(BUILT_IN[0].0)).expect("valid"))
+        })
+    });
+    c.bench_function("avatar_derive_from_measurements", |b| {
+        b.iter(|| {
+            black_box(Avatar::from_measurements(
+                "bench",
+                "",
+                black_box(Measurements::HANIM_DEFAULT),
+            ))
+        })
+    });
+}
+
+criterion_group!(benches, bench);
+criterion_main!(benches);
