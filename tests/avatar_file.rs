@@ -292,3 +292,33 @@ fn names_and_paths_resolve_through_the_library() {
         "{error}"
     );
 }
+
+mod robustness {
+    use proptest::prelude::*;
+    use signloom::avatar::{self, BUILT_IN};
+
+    proptest! {
+        #![proptest_config(ProptestConfig::with_cases(64))]
+
+        /// Whatever a hand edit does to an avatar file, loading gives an avatar or a located
+        /// error — never a panic.
+        #[test]
+        fn any_edit_loads_or_gives_a_located_error(cut in 0usize..20_000, insert in "[ -~\n]{0,12}") {
+            let text = BUILT_IN[0].1;
+            let cut = text.char_indices().map(|(i, _)| i).find(|&i| i >= cut.min(text.len() - 1)).unwrap_or(0);
+            let mut end = (cut + insert.len()).min(text.len());
+            while !text.is_char_boundary(end) {
+                end += 1;
+            }
+            let edited = format!("{}{}{}", &text[..cut], insert, &text[end..]);
+            match avatar::parse(&edited, "edited.toml") {
+                Ok(loaded) => prop_assert!(loaded.avatar.sites.len() >= 300),
+                Err(avatar::AvatarError::Invalid { line, file, .. }) => {
+                    prop_assert_eq!(file, "edited.toml");
+                    prop_assert!(line >= 1 && line <= edited.lines().count() + 1);
+                }
+                Err(other) => prop_assert!(false, "unexpected error kind: {}", other),
+            }
+        }
+    }
+}

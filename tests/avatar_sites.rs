@@ -493,3 +493,56 @@ fn a_longer_forearm_pushes_neutral_space_forward() {
         "close lies in the contact metric's band"
     );
 }
+
+mod any_body {
+    use proptest::prelude::*;
+    use signloom::avatar::{Avatar, MEASUREMENT_RANGES, Measurements};
+
+    fn measurements() -> impl Strategy<Value = Measurements> {
+        let r = |i: usize| MEASUREMENT_RANGES[i].min..MEASUREMENT_RANGES[i].max;
+        (r(0), r(1), r(2), r(3), r(4), r(5), r(6), r(7), r(8), r(9)).prop_map(
+            |(
+                height,
+                shoulder_width,
+                torso_depth,
+                upper_arm,
+                forearm,
+                hand_length,
+                hand_breadth,
+                head_width,
+                head_height,
+                head_depth,
+            )| Measurements {
+                height,
+                shoulder_width,
+                torso_depth,
+                upper_arm,
+                forearm,
+                hand_length,
+                hand_breadth,
+                head_width,
+                head_height,
+                head_depth,
+            },
+        )
+    }
+
+    proptest! {
+        #![proptest_config(ProptestConfig::with_cases(48))]
+
+        /// Every plausible body derives a complete, finite site table with unit normals, and
+        /// its grid heights keep their order.
+        #[test]
+        fn every_valid_body_has_finite_sites(m in measurements()) {
+            prop_assume!(m.validate().is_ok());
+            let avatar = Avatar::from_measurements("any", "", m);
+            prop_assert!(avatar.sites.len() >= 300);
+            for site in avatar.sites.iter() {
+                prop_assert!(site.offset.is_finite(), "{} offset", site.name);
+                prop_assert!((site.normal.length() - 1.0).abs() < 1e-3, "{} normal", site.name);
+            }
+            let grid = &avatar.neutral_space;
+            prop_assert!(grid.shoulder_height > grid.elbow_height && grid.elbow_height > grid.wrist_height);
+        }
+    }
+}
