@@ -12,7 +12,12 @@ use std::process::ExitCode;
 
 /// signloom: HamNoSys 4 and SiGML editor with a synthesized signing avatar.
 #[derive(Parser)]
-#[command(name = "signloom", version, about)]
+#[command(
+    name = "signloom",
+    version,
+    about,
+    args_conflicts_with_subcommands = true
+)]
 struct Args {
     /// A .sigml file, a HamNoSys text file, or a lexicon database to open in the editor.
     file: Option<PathBuf>,

@@ -68,6 +68,9 @@ impl std::fmt::Display for AvatarWarning {
 /// A site or location that the avatar does not have.
 #[derive(Debug, Clone, PartialEq, Eq, thiserror::Error)]
 pub enum LookupError {
+    /// Neither a location nor digits were given.
+    #[error("no location given")]
+    NoLocation,
     /// A location word that is not a HamNoSys/SiGML location.
     #[error("`{0}` is not a HamNoSys location")]
     UnknownLocation(String),

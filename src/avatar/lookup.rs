@@ -84,7 +84,7 @@ pub fn site_names(
             })
             .collect();
     }
-    let word = location.ok_or_else(|| LookupError::UnknownLocation(String::new()))?;
+    let word = location.ok_or(LookupError::NoLocation)?;
     if let Some(body) = BodyLocation::from_word(word) {
         return body_site(body, side)
             .map(|n| vec![n])

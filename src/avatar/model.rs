@@ -29,7 +29,9 @@ pub struct Avatar {
 }
 
 impl Avatar {
-    /// An avatar whose every site is derived from its measurements.
+    /// An avatar whose every site is derived from its measurements. Measurements that fail
+    /// [`Measurements::validate`] still give a finite body, but not a plausible one: check
+    /// them first when they come from a user.
     pub fn from_measurements(name: &str, description: &str, measurements: Measurements) -> Avatar {
         let skeleton = Skeleton::from_measurements(&measurements);
         let geometry = BodyGeometry::build(&measurements, &skeleton);

@@ -56,9 +56,16 @@ pub fn run(args: AvatarArgs) -> anyhow::Result<Status> {
             report_warnings(&loaded.warnings);
             let summary = AvatarSummary::new(&loaded.avatar, &source.to_string());
             let mut stdout = std::io::stdout().lock();
-            serde_json::to_writer(&mut stdout, &summary)?;
-            writeln!(stdout)?;
-            Ok(Status::Success)
+            let written = serde_json::to_writer(&mut stdout, &summary)
+                .map_err(std::io::Error::from)
+                .and_then(|()| writeln!(stdout));
+            match written {
+                // A reader that stops early (`| head`) is not an error of ours.
+                Err(error) if error.kind() == std::io::ErrorKind::BrokenPipe => Ok(Status::Success),
+                other => other
+                    .map(|()| Status::Success)
+                    .context("writing the avatar description"),
+            }
         }
         AvatarCommand::Derive { avatar, output } => {
             let (_, loaded) = library.load(avatar.as_deref())?;
