@@ -26,8 +26,9 @@ const LIP_THICKNESS: f32 = 0.045;
 /// The tongue, shown between the lips, sits half a lip thickness behind the lip surface.
 const TONGUE_BEHIND_LIPS: f32 = LIP_THICKNESS / 2.0;
 /// The neck site's height, as a fraction of the way from the shoulder joints up to the chin:
-/// the Adam's apple (≈ 1.50 m on the default body).
-const NECK_HEIGHT_FRACTION: f32 = 0.6;
+/// the Adam's apple (≈ 1.52 m on the default body, below the chin by a quarter of the
+/// chin–shoulder drop).
+const NECK_HEIGHT_FRACTION: f32 = 0.8;
 /// Trunk `at` positions lie half-way between the midline and the shoulder joint (on the
 /// default body 98 mm from the midline: the nipple line, thelion x ≈ 83–92 mm).
 const TRUNK_AT_FRACTION_OF_HALF_SHOULDER: f32 = 0.5;
