@@ -457,3 +457,33 @@ fn bad_scenes_and_sizes_are_reported_not_drawn() {
         );
     }
 }
+
+#[test]
+fn a_tapered_capsule_narrows_towards_its_thin_end() {
+    let Some(mut renderer) = renderer() else {
+        return;
+    };
+    let camera = front_camera();
+    let (a, b) = (Vec3::new(-0.4, 0.0, 0.0), Vec3::new(0.4, 0.0, 0.0));
+    let scene = Scene {
+        shapes: vec![Shape::tapered_capsule(a, b, 0.12, 0.04, RED)],
+        overlays: vec![],
+    };
+    let image = renderer
+        .render(&scene, &camera, &RenderStyle::default(), WIDTH, HEIGHT)
+        .unwrap();
+    let red_rows = |x: u32| {
+        (0..HEIGHT)
+            .filter(|&y| is_red(image.get_pixel(x, y)))
+            .count() as f32
+    };
+    let pixels_per_metre = {
+        let (x0, _) = pixel_of(&camera, WIDTH, HEIGHT, a);
+        let (x1, _) = pixel_of(&camera, WIDTH, HEIGHT, b);
+        (x1 - x0) as f32 / 0.8
+    };
+    let thick = red_rows(pixel_of(&camera, WIDTH, HEIGHT, a).0) / pixels_per_metre;
+    let thin = red_rows(pixel_of(&camera, WIDTH, HEIGHT, b).0) / pixels_per_metre;
+    assert!((thick - 0.24).abs() < 0.03, "thick end {thick} m across");
+    assert!((thin - 0.08).abs() < 0.03, "thin end {thin} m across");
+}

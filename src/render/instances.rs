@@ -122,7 +122,15 @@ fn linear_with(colour: Colour, w: f32) -> [f32; 4] {
     [r, g, b, w]
 }
 
-fn mesh_instance(model: Mat4, extension: Vec3, colour: Colour, shading: Shading) -> MeshInstance {
+/// `cap_scale` scales the +Y half of the mesh (the far end of a tapered capsule); 1 for
+/// every other shape.
+fn mesh_instance(
+    model: Mat4,
+    extension: Vec3,
+    cap_scale: f32,
+    colour: Colour,
+    shading: Shading,
+) -> MeshInstance {
     let normal = Mat3::from_mat4(model).inverse().transpose();
     MeshInstance {
         model: model.to_cols_array_2d(),
@@ -132,7 +140,7 @@ fn mesh_instance(model: Mat4, extension: Vec3, colour: Colour, shading: Shading)
             normal.z_axis.extend(0.0).into(),
         ],
         albedo: linear_with(colour, if shading == Shading::Flat { 1.0 } else { 0.0 }),
-        extension: extension.extend(0.0).into(),
+        extension: extension.extend(cap_scale).into(),
     }
 }
 
@@ -143,7 +151,12 @@ fn shape_instance(
     shading: Shading,
 ) -> (MeshKind, MeshInstance) {
     match *geometry {
-        Geometry::Capsule { a, b, radius } => {
+        Geometry::Capsule {
+            a,
+            b,
+            radius_a,
+            radius_b,
+        } => {
             let axis = b - a;
             let length = axis.length();
             // The capsule mesh's axis is local +Y; a zero-length capsule is a sphere.
@@ -152,12 +165,16 @@ fn shape_instance(
             } else {
                 Quat::IDENTITY
             };
-            let model =
-                Mat4::from_scale_rotation_translation(Vec3::splat(radius), rotation, (a + b) * 0.5);
-            let extension = Vec3::new(0.0, 0.5 * length / radius, 0.0);
+            // Local units are radius_a; the +Y cap (at b) is scaled by radius_b / radius_a.
+            let model = Mat4::from_scale_rotation_translation(
+                Vec3::splat(radius_a),
+                rotation,
+                (a + b) * 0.5,
+            );
+            let extension = Vec3::new(0.0, 0.5 * length / radius_a, 0.0);
             (
                 MeshKind::Capsule,
-                mesh_instance(model, extension, colour, shading),
+                mesh_instance(model, extension, radius_b / radius_a, colour, shading),
             )
         }
         Geometry::Ellipsoid {
@@ -168,7 +185,7 @@ fn shape_instance(
             let model = Mat4::from_scale_rotation_translation(semi_axes, rotation, centre);
             (
                 MeshKind::Ellipsoid,
-                mesh_instance(model, Vec3::ZERO, colour, shading),
+                mesh_instance(model, Vec3::ZERO, 1.0, colour, shading),
             )
         }
         Geometry::RoundedBox {
@@ -182,7 +199,7 @@ fn shape_instance(
             let extension = (half_extents - Vec3::splat(corner_radius)) / corner_radius;
             (
                 MeshKind::RoundedBox,
-                mesh_instance(model, extension, colour, shading),
+                mesh_instance(model, extension, 1.0, colour, shading),
             )
         }
     }
@@ -294,7 +311,14 @@ mod tests {
 
     fn place(instance: &MeshInstance, unit: Vec3, segment: Vec3) -> Vec3 {
         let model = Mat4::from_cols_array_2d(&instance.model);
-        model.transform_point3(unit + segment * Vec3::from_slice(&instance.extension[..3]))
+        let cap_scale = if segment.y > 0.0 {
+            instance.extension[3]
+        } else {
+            1.0
+        };
+        model.transform_point3(
+            unit * cap_scale + segment * Vec3::from_slice(&instance.extension[..3]),
+        )
     }
 
     #[test]
@@ -302,14 +326,19 @@ mod tests {
         let a = Vec3::new(0.1, 1.0, 0.2);
         let b = Vec3::new(0.4, 1.2, 0.0);
         let (kind, instance) = shape_instance(
-            &Geometry::Capsule { a, b, radius: 0.03 },
+            &Geometry::Capsule {
+                a,
+                b,
+                radius_a: 0.03,
+                radius_b: 0.02,
+            },
             Colour::rgb(1.0, 0.0, 0.0),
             Shading::Smooth,
         );
         assert_eq!(kind, MeshKind::Capsule);
-        // The tip of the +Y hemisphere is one radius beyond `b` along the axis.
+        // The tip of the +Y cap is radius_b beyond `b` along the axis.
         let tip = place(&instance, Vec3::Y, Vec3::ONE);
-        let expected = b + (b - a).normalize() * 0.03;
+        let expected = b + (b - a).normalize() * 0.02;
         assert!(tip.abs_diff_eq(expected, 1e-5), "{tip} vs {expected}");
         let other_tip = place(&instance, -Vec3::Y, -Vec3::ONE);
         assert!(other_tip.abs_diff_eq(a - (b - a).normalize() * 0.03, 1e-5));

@@ -4,7 +4,8 @@
 //! The generator tessellates a cube-sphere split into its eight octants. Every vertex
 //! carries its direction on the unit sphere (which is also its smooth normal) and the sign
 //! of its octant along each axis. The vertex shader places it at
-//! `unit + segment * extension`: with extension 0 that is a sphere (scaled by the instance
+//! `unit + segment * extension` (the +y half optionally scaled, for a tapered capsule):
+//! with extension 0 that is a sphere (scaled by the instance
 //! into an ellipsoid); pulling the two hemispheres apart along y gives a capsule; pulling
 //! all octants apart gives a rounded box. The strips between octants are flat faces with
 //! the right constant normal; for a plain sphere they collapse to zero area.

@@ -21,14 +21,17 @@ pub enum Shading {
 /// The solid geometry of one shape, in world coordinates (metres, +Y up).
 #[derive(Clone, Copy, Debug, PartialEq)]
 pub enum Geometry {
-    /// A cylinder with hemispherical ends between the centres `a` and `b` (a body segment).
+    /// A body segment: spherical caps of radius `radius_a` around `a` and `radius_b`
+    /// around `b`, joined by a cylinder (equal radii) or a cone (a tapering forearm).
     Capsule {
         /// Centre of one end.
         a: Vec3,
         /// Centre of the other end.
         b: Vec3,
-        /// Radius of the cylinder and of both end caps.
-        radius: f32,
+        /// Radius at `a`.
+        radius_a: f32,
+        /// Radius at `b`.
+        radius_b: f32,
     },
     /// An ellipsoid (a sphere when the semi-axes are equal), e.g. the head.
     Ellipsoid {
@@ -64,10 +67,20 @@ pub struct Shape {
 }
 
 impl Shape {
-    /// A smooth capsule between the end centres `a` and `b`.
+    /// A smooth capsule of constant radius between the end centres `a` and `b`.
     pub fn capsule(a: Vec3, b: Vec3, radius: f32, colour: Colour) -> Self {
+        Self::tapered_capsule(a, b, radius, radius, colour)
+    }
+
+    /// A smooth capsule whose radius goes from `radius_a` at `a` to `radius_b` at `b`.
+    pub fn tapered_capsule(a: Vec3, b: Vec3, radius_a: f32, radius_b: f32, colour: Colour) -> Self {
         Shape {
-            geometry: Geometry::Capsule { a, b, radius },
+            geometry: Geometry::Capsule {
+                a,
+                b,
+                radius_a,
+                radius_b,
+            },
             colour,
             shading: Shading::Smooth,
         }
@@ -119,7 +132,15 @@ impl Shape {
     /// The axis-aligned box (min, max) that contains the shape.
     pub fn bounds(&self) -> (Vec3, Vec3) {
         match self.geometry {
-            Geometry::Capsule { a, b, radius } => (a.min(b) - radius, a.max(b) + radius),
+            Geometry::Capsule {
+                a,
+                b,
+                radius_a,
+                radius_b,
+            } => (
+                (a - radius_a).min(b - radius_b),
+                (a + radius_a).max(b + radius_b),
+            ),
             Geometry::Ellipsoid {
                 centre,
                 semi_axes,
@@ -152,10 +173,18 @@ impl Shape {
             ));
         }
         match self.geometry {
-            Geometry::Capsule { a, b, radius } => {
+            Geometry::Capsule {
+                a,
+                b,
+                radius_a,
+                radius_b,
+            } => {
                 if !a.is_finite() || !b.is_finite() {
                     Some(format!("capsule end {a} or {b} is not a finite point"))
-                } else if !(radius.is_finite() && radius > 0.0) {
+                } else if let Some(radius) = [radius_a, radius_b]
+                    .into_iter()
+                    .find(|r| !(r.is_finite() && *r > 0.0))
+                {
                     Some(format!("capsule radius {radius} must be a positive length"))
                 } else {
                     None

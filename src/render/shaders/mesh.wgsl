@@ -13,7 +13,8 @@ struct VertexIn {
     @location(8) normal_2: vec4<f32>,
     // rgb: linear albedo; a: 1 for flat shading, 0 for smooth.
     @location(9) albedo: vec4<f32>,
-    // xyz: how far the octants are pulled apart, in the instance's local units.
+    // xyz: how far the octants are pulled apart, in the instance's local units;
+    // w: scale of the +y half (the far cap of a tapered capsule), 1 otherwise.
     @location(10) extension: vec4<f32>,
 };
 
@@ -29,11 +30,14 @@ struct VertexOut {
 fn vs_main(in: VertexIn) -> VertexOut {
     let model = mat4x4<f32>(in.model_0, in.model_1, in.model_2, in.model_3);
     let normal_matrix = mat3x3<f32>(in.normal_0.xyz, in.normal_1.xyz, in.normal_2.xyz);
-    let local = in.unit + in.segment * in.extension.xyz;
+    let cap_scale = select(1.0, in.extension.w, in.segment.y > 0.0);
+    let local = in.unit * cap_scale + in.segment * in.extension.xyz;
     let world = model * vec4<f32>(local, 1.0);
     var out: VertexOut;
     out.clip = frame.view_proj * world;
     out.world = world.xyz;
+    // The unit-sphere direction is the exact normal of the caps and of a cylinder; on a
+    // cone it is off by the taper angle (≈ 3° on a forearm), too little to see.
     out.normal = normal_matrix * in.unit;
     out.albedo = in.albedo.rgb;
     out.flat_shading = in.albedo.a;
