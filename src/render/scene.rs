@@ -181,13 +181,11 @@ impl Shape {
             } => {
                 if !a.is_finite() || !b.is_finite() {
                     Some(format!("capsule end {a} or {b} is not a finite point"))
-                } else if let Some(radius) = [radius_a, radius_b]
-                    .into_iter()
-                    .find(|r| !(r.is_finite() && *r > 0.0))
-                {
-                    Some(format!("capsule radius {radius} must be a positive length"))
                 } else {
-                    None
+                    [radius_a, radius_b]
+                        .into_iter()
+                        .find(|r| !(r.is_finite() && *r > 0.0))
+                        .map(|radius| format!("capsule radius {radius} must be a positive length"))
                 }
             }
             Geometry::Ellipsoid {
