@@ -82,8 +82,8 @@ impl FloorGrid {
             centre,
             half_size: FLOOR_GRID_HALF_SIZE,
             spacing: FLOOR_GRID_SPACING,
-            colour: Colour::from_srgb8(0x8a, 0x90, 0x99),
-            opacity: 0.5,
+            colour: Colour::from_srgb8(0xa4, 0xab, 0xb5),
+            opacity: 0.6,
         }
     }
 }
@@ -99,9 +99,10 @@ pub struct RenderStyle {
     pub floor: Option<FloorGrid>,
 }
 
-/// Default background: a dark slate (#2e3238) that skin, clothing and bright overlay
-/// colours all stand out against, and that matches egui's dark theme.
-pub const DEFAULT_BACKGROUND: Colour = Colour::from_srgb8(0x2e, 0x32, 0x38);
+/// Default background: a mid slate (#5f6773). Lighter than the avatar's dark clothing and
+/// darker than its skin, so both the body's outline and the hands stand out against it, as
+/// in signing videos shot against a plain mid-tone backdrop.
+pub const DEFAULT_BACKGROUND: Colour = Colour::from_srgb8(0x5f, 0x67, 0x73);
 
 impl Default for RenderStyle {
     fn default() -> Self {
