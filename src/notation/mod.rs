@@ -4,10 +4,13 @@
 //! Positions are symbol indices (one HamNoSys character is one symbol), so a span means the
 //! same thing in the PUA text, in a name list and in a SiGML `hamnosys_manual` element list.
 
+pub mod ast;
 pub mod diagnostic;
 pub mod names;
 pub mod parse;
 pub mod symbols;
+pub mod tokens;
+pub mod values;
 
 pub use diagnostic::{Diagnostic, Severity, Span};
 pub use parse::{Parsed, parse};
