@@ -8,10 +8,12 @@ pub mod ast;
 pub mod diagnostic;
 pub mod names;
 pub mod parse;
+pub mod print;
 pub mod symbols;
 pub mod tokens;
 pub mod values;
 
 pub use diagnostic::{Diagnostic, Severity, Span};
 pub use parse::{Parsed, parse};
+pub use print::{print, print_sign, print_signs};
 pub use symbols::{Category, NameMatch, Symbol};

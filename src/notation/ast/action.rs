@@ -17,6 +17,8 @@ pub struct Action {
     pub span: Span,
     /// What happens.
     pub kind: ActionKind,
+    /// Where the hands end up: a location written after the movement (or group).
+    pub target: Option<Target>,
     /// How it repeats.
     pub repetition: Option<Repetition>,
 }
@@ -24,13 +26,8 @@ pub struct Action {
 /// What an action does.
 #[derive(Clone, Debug, PartialEq, Eq)]
 pub enum ActionKind {
-    /// A movement, optionally to a target location.
-    Motion {
-        /// The movement.
-        motion: Box<Motion>,
-        /// Where it ends.
-        target: Option<Target>,
-    },
+    /// An elementary movement.
+    Motion(Box<Motion>),
     /// `( a b … )`: at the same time.
     Simultaneous(Group),
     /// `[ a b … ]`: one after the other.
@@ -63,10 +60,11 @@ pub struct NonManual {
     pub action: Action,
 }
 
-/// Different actions for the two hands.
+/// Different actions for the two hands; a two-handed target after the closing bracket is
+/// the enclosing [`Action`]'s target.
 #[derive(Clone, Debug, PartialEq, Eq)]
 pub struct SplitAction {
-    /// From `hamparbegin` to `hamparend`, target included.
+    /// From `hamparbegin` to `hamparend`.
     pub span: Span,
     /// The dominant hand's actions.
     pub dominant: Vec<Action>,
@@ -74,20 +72,18 @@ pub struct SplitAction {
     pub plus: Span,
     /// The non-dominant hand's actions.
     pub nondominant: Vec<Action>,
-    /// The two-handed target after the closing bracket.
-    pub target: Option<Location2>,
 }
 
-/// Where a movement ends.
+/// Where a movement ends: a location (for one hand, both, or the hands relative to each
+/// other).
 #[derive(Clone, Debug, PartialEq, Eq)]
-pub enum Target {
-    /// A location; `large` is a following `hamlargemod` (a large movement to it).
-    Location {
-        /// The location.
-        location: Location2,
-        /// `hamlargemod` after it.
-        large: Option<Span>,
-    },
+pub struct Target {
+    /// The location and its optional size.
+    pub span: Span,
+    /// The location.
+    pub location: Location2,
+    /// `hamlargemod` after a one-hand location: a large movement to it.
+    pub large: Option<Span>,
 }
 
 /// One elementary movement (`act0` other than groups) with its modifiers.
