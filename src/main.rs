@@ -12,15 +12,36 @@ use std::process::ExitCode;
 
 /// signloom: HamNoSys 4 and SiGML editor with a synthesized signing avatar.
 #[derive(Parser)]
-#[command(name = "signloom", version, about)]
+#[command(
+    name = "signloom",
+    version,
+    about,
+    args_conflicts_with_subcommands = true
+)]
 struct Args {
     /// A .sigml file, a HamNoSys text file, or a lexicon database to open in the editor.
     file: Option<PathBuf>,
+    /// A batch command instead of the editor.
+    #[command(subcommand)]
+    command: Option<Command>,
+}
+
+/// The batch commands (docs/cli.md).
+#[derive(clap::Subcommand)]
+enum Command {
+    /// Report every sign's errors and warnings.
+    Check(cli::check::CheckArgs),
+    /// Convert signs between HNS-SiGML and HamNoSys text.
+    Convert(cli::convert::ConvertArgs),
 }
 
 fn main() -> ExitCode {
     let args = Args::parse();
-    let outcome = cli::editor::run(args.file);
+    let outcome = match &args.command {
+        None => cli::editor::run(args.file),
+        Some(Command::Check(check)) => cli::check::run(check),
+        Some(Command::Convert(convert)) => cli::convert::run(convert),
+    };
     match outcome {
         Ok(status) => status.into(),
         Err(error) => {

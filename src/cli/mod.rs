@@ -1,6 +1,9 @@
 //! The subcommands of the `signloom` binary, one file each.
 
+pub mod check;
+pub mod convert;
 pub mod editor;
+pub mod input;
 
 use std::process::ExitCode;
 

@@ -6,11 +6,13 @@
 //!   (interpreting `hns_sign`, keeping `hamgestural_sign` and everything else as trees),
 //!   [`write`](mod@write) writes it canonically, with symbol names as CWASA accepts them
 //!   ([`names`]).
+//! * [`diagnose`](mod@diagnose): a sign's reading and parsing diagnostics, merged.
 //! * [`text`]: the `gloss<TAB>hamnosys` line format, read into the same model.
 //!
 //! Symbol positions are element positions inside `hamnosys_manual`, so notation spans and
 //! SiGML positions agree. See docs/sigml.md for the choices made.
 
+pub mod diagnose;
 pub mod model;
 pub mod names;
 pub mod nonmanual;
@@ -19,6 +21,7 @@ pub mod text;
 pub mod tree;
 pub mod write;
 
+pub use diagnose::{Diagnosed, diagnose};
 pub use model::{
     HnsSign, Item, ManualKind, ManualSymbol, Root, SigmlDiagnostic, SigmlDocument, Sign, SignBody,
     Timing, UNKNOWN_SYMBOL,

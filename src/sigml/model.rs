@@ -22,6 +22,9 @@ pub struct SigmlDiagnostic {
     pub diagnostic: Diagnostic,
     /// The line:column of the element concerned.
     pub position: Position,
+    /// True when the span says which symbols it is about; false for remarks about the sign or
+    /// an element as a whole (then the span is empty at 0 and means nothing).
+    pub at_symbols: bool,
 }
 
 impl SigmlDiagnostic {
@@ -30,6 +33,7 @@ impl SigmlDiagnostic {
         SigmlDiagnostic {
             diagnostic: Diagnostic::warning(Span::default(), message),
             position,
+            at_symbols: false,
         }
     }
 
@@ -38,6 +42,16 @@ impl SigmlDiagnostic {
         SigmlDiagnostic {
             diagnostic: Diagnostic::error(Span::default(), message),
             position,
+            at_symbols: false,
+        }
+    }
+
+    /// A notation diagnostic about the symbols in its span, whose first symbol is at `position`.
+    pub fn at_symbols(diagnostic: Diagnostic, position: Position) -> SigmlDiagnostic {
+        SigmlDiagnostic {
+            diagnostic,
+            position,
+            at_symbols: true,
         }
     }
 

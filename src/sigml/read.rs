@@ -284,8 +284,8 @@ fn read_manual(manual: &Element, diagnostics: &mut Vec<SigmlDiagnostic>) -> Vec<
         let kind = match names::classify(&child.name) {
             ElementName::Written(symbol) => ManualKind::Symbol(symbol.code),
             ElementName::Variant { symbol, note } => {
-                diagnostics.push(SigmlDiagnostic {
-                    diagnostic: Diagnostic::warning(
+                diagnostics.push(SigmlDiagnostic::at_symbols(
+                    Diagnostic::warning(
                         span,
                         format!(
                             "<{}/> is {note} for <{}/>; it is accepted and written as <{}/>",
@@ -294,13 +294,13 @@ fn read_manual(manual: &Element, diagnostics: &mut Vec<SigmlDiagnostic>) -> Vec<
                             names::written_name(symbol)
                         ),
                     ),
-                    position: child.position,
-                });
+                    child.position,
+                ));
                 ManualKind::Symbol(symbol.code)
             }
             ElementName::Unknown => {
-                diagnostics.push(SigmlDiagnostic {
-                    diagnostic: Diagnostic::error(
+                diagnostics.push(SigmlDiagnostic::at_symbols(
+                    Diagnostic::error(
                         span,
                         format!(
                             "<{}/> at {} is not a HamNoSys symbol (kept, but players drop it)",
@@ -308,24 +308,24 @@ fn read_manual(manual: &Element, diagnostics: &mut Vec<SigmlDiagnostic>) -> Vec<
                         ),
                     )
                     .expecting(suggestions(&child.name)),
-                    position: child.position,
-                });
+                    child.position,
+                ));
                 ManualKind::Unknown(child.clone())
             }
         };
         if matches!(kind, ManualKind::Symbol(_))
             && !(child.attributes.is_empty() && child.is_empty())
         {
-            diagnostics.push(SigmlDiagnostic {
-                diagnostic: Diagnostic::warning(
+            diagnostics.push(SigmlDiagnostic::at_symbols(
+                Diagnostic::warning(
                     span,
                     format!(
                         "<{}> is a symbol element and takes no attributes or content; they are not kept",
                         child.name
                     ),
                 ),
-                position: child.position,
-            });
+                child.position,
+            ));
         }
         symbols.push(ManualSymbol {
             kind,

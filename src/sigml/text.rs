@@ -92,10 +92,7 @@ fn read_names(
         let read = names::from_names(name);
         for mut diagnostic in read.diagnostics {
             diagnostic.span = Span::at(index);
-            diagnostics.push(SigmlDiagnostic {
-                diagnostic,
-                position: here,
-            });
+            diagnostics.push(SigmlDiagnostic::at_symbols(diagnostic, here));
         }
         let kind = match read.text.chars().next() {
             Some(c) => ManualKind::Symbol(c),
