@@ -5,8 +5,8 @@
 //! (an `hns_sign` with a gloss and a manual part), so every command treats both inputs alike,
 //! and [`write`] is what `signloom convert --to text` produces.
 //!
-//! Reading rules: line endings may be `\n` or `\r\n`; blank lines are skipped (they are not
-//! signs); the first tab separates the gloss from the notation; spaces at the two ends of the
+//! Reading rules: line endings may be `\n` or `\r\n`; blank lines without a tab are skipped
+//! (they are not signs; a line with a tab is a sign, even an empty one); the first tab separates the gloss from the notation; spaces at the two ends of the
 //! notation are layout, not `hamspace`. A notation made of ASCII names is read with
 //! [`crate::notation::names`] one name at a time, so that an unknown name keeps its position:
 //! it becomes an unknown manual element, exactly as an unknown element in SiGML does, and the
@@ -25,7 +25,7 @@ pub fn read(source: &str) -> Vec<Sign> {
     source
         .lines()
         .enumerate()
-        .filter(|(_, line)| !line.trim().is_empty())
+        .filter(|(_, line)| line.contains(GLOSS_SEPARATOR) || !line.trim().is_empty())
         .map(|(number, line)| read_line(line, number + 1))
         .collect()
 }
@@ -106,7 +106,10 @@ fn read_names(
     manual
 }
 
-/// Writes one `gloss<TAB>hamnosys` line per sign (HamNoSys as private-use characters).
+/// Writes one `gloss<TAB>hamnosys` line per sign, HamNoSys as private-use characters — except
+/// for a sign that contains a layout token which is a control character (`hamtab`,
+/// `hamlinefeed`, `hampagebreak`, `hamreturn`) or starts or ends with `hamspace`: such a sign
+/// would not read back from a line, so it is written as symbol names instead.
 /// A tab or line break inside a gloss would break the format; it is written as a space, and the
 /// returned flag says whether that happened to any gloss.
 pub fn write<'a>(signs: impl IntoIterator<Item = (&'a str, &'a str)>) -> (String, bool) {
@@ -126,10 +129,19 @@ pub fn write<'a>(signs: impl IntoIterator<Item = (&'a str, &'a str)>) -> (String
         changed |= clean != gloss;
         out.push_str(&clean);
         out.push(GLOSS_SEPARATOR);
-        out.push_str(text);
+        if survives_as_pua(text) {
+            out.push_str(text);
+        } else {
+            out.push_str(&names::to_names(text));
+        }
         out.push('\n');
     }
     (out, changed)
+}
+
+/// True if `text` written as private-use characters on a line reads back unchanged.
+fn survives_as_pua(text: &str) -> bool {
+    !text.contains(['\t', '\n', '\r', '\u{000C}']) && !text.starts_with(' ') && !text.ends_with(' ')
 }
 
 #[cfg(test)]
@@ -195,5 +207,14 @@ mod tests {
         assert_eq!(hns(&signs[1]).text(), "\u{E000}");
         let (_, changed) = write([("A\tB", "\u{E000}")]);
         assert!(changed);
+    }
+
+    #[test]
+    fn signs_a_line_cannot_hold_as_pua_are_written_as_names() {
+        let (text, _) = write([("T", "\u{E001}\t"), ("S", " \u{E001}")]);
+        assert_eq!(text, "T\thamflathand,hamtab\nS\thamspace,hamflathand\n");
+        let signs = read(&text);
+        assert_eq!(hns(&signs[0]).text(), "\u{E001}\t");
+        assert_eq!(hns(&signs[1]).text(), " \u{E001}");
     }
 }
