@@ -193,3 +193,14 @@ fn stray_closing_bracket() {
     assert_eq!(e[0].span, Span::at(5));
     assert_eq!(parsed.signs[0].actions.len(), 2);
 }
+
+#[test]
+fn deeply_nested_brackets_are_an_error_not_a_crash() {
+    let mut text = ham("flathand,extfingero,palml");
+    text.extend(std::iter::repeat_n('\u{E0E2}', 10_000));
+    text.push_str(&ham("moveo"));
+    text.extend(std::iter::repeat_n('\u{E0E3}', 10_000));
+    let parsed = parse(&text);
+    assert!(errors(&parsed).iter().any(|d| d.message.contains("nested")));
+    assert_eq!(print(&parsed), text);
+}

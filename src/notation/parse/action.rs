@@ -88,8 +88,28 @@ pub(super) fn starts_action(class: Class) -> bool {
         )
 }
 
+/// Deepest nesting of bracketed actions accepted. Real signs nest at most three levels
+/// (`hamnosys-spec.md` §3.4: split(par(seq))); the bound keeps hostile input from
+/// exhausting the stack.
+const MAX_ACTION_NESTING: usize = 32;
+
+const TOO_DEEP: Expected = Expected::with_rule(
+    "fewer nested brackets",
+    "movements are nested more than 32 brackets deep",
+);
+
 /// `act1` (`two` = false) or `act2` (`two` = true, in symmetric signs).
 pub(super) fn action(p: &mut Cursor, two: bool) -> Rule<Action> {
+    if p.depth >= MAX_ACTION_NESTING {
+        return p.fail(TOO_DEEP);
+    }
+    p.depth += 1;
+    let result = nested_action(p, two);
+    p.depth -= 1;
+    result
+}
+
+fn nested_action(p: &mut Cursor, two: bool) -> Rule<Action> {
     let start = p.pos;
     let (kind, target) = match p.peek() {
         Some(Class::ParBegin) => par_action(p, two)?,

@@ -47,6 +47,8 @@ pub(super) struct Cursor<'t> {
     furthest: usize,
     /// What was expected there.
     expected: Vec<Expected>,
+    /// How many actions the cursor is inside (bracket nesting), to bound the recursion.
+    pub depth: usize,
 }
 
 impl<'t> Cursor<'t> {
@@ -57,6 +59,7 @@ impl<'t> Cursor<'t> {
             pos: 0,
             furthest: 0,
             expected: Vec::new(),
+            depth: 0,
         }
     }
 
