@@ -1,0 +1,31 @@
+//! Lexicons: where transcribers keep their signs. One SQLite file per lexicon (WAL mode,
+//! versioned schema), entries with full revision history, search as you type (gloss, tags,
+//! notes, notation), optimistic concurrency between editors, an autosave slot, and import and
+//! export of HamNoSys text and SiGML.
+//!
+//! Files: `entry` (the data model), `store` (opening safely, reading), `write` (changes with
+//! revisions), `history`, `autosave`, `query` + `search`, `fold` (case/accent folding),
+//! `schema` (migrations), `rows` (row mapping), `import`, `error`.
+
+mod autosave;
+mod entry;
+mod error;
+mod fold;
+mod history;
+pub mod import;
+mod query;
+mod rows;
+mod schema;
+mod search;
+mod store;
+mod write;
+
+pub use autosave::Autosaved;
+pub use entry::{Entry, EntryData, EntryId, Source, Status, StoredDiagnostic, Timestamp};
+pub use error::LexiconError;
+pub use fold::fold;
+pub use history::{Action, Revision};
+pub use query::{NotationCriterion, Query, Role};
+pub use schema::LATEST_VERSION;
+pub use search::{EntrySummary, Hit, MatchKind, Page, SearchResults};
+pub use store::Lexicon;

@@ -1,0 +1,301 @@
+//! Search as you type: ranked, paged results for a [`Query`].
+//!
+//! Ranking (lower first; ties by folded gloss, then age): the folded gloss **equals** the
+//! folded text, then **starts with** it, then **contains** it, then a **tag** equals it, then
+//! the text is in a tag or the **notes**; entries found only by the typed notation come after
+//! all text matches. With no text, notation matches rank the notation **equal** to the sequence,
+//! then **starting** with it, then containing it.
+//!
+//! How it is fast: glosses are stored folded (`gloss_fold`, indexed); texts and notation of
+//! three or more characters are looked up in an FTS5 trigram index (`entry_text`) holding the
+//! folded gloss, tags, notes and the raw HamNoSys; one- and two-character texts scan the
+//! folded-gloss index (a covering index, so no entry row is read) and the tag index; single
+//! symbols and pairs use the symbol posting table (`entry_symbol`).
+
+use super::entry::{EntryId, Status, Timestamp};
+use super::error::LexiconError;
+use super::fold::fold;
+use super::query::{NotationCriterion, Query};
+use super::store::Lexicon;
+use rusqlite::params_from_iter;
+use rusqlite::types::Value;
+
+/// The trigram tokenizer indexes sequences of this many characters; shorter needles cannot
+/// use the full-text index (SQLite FTS5 documentation, "The Trigram Tokenizer").
+const TRIGRAM: usize = 3;
+
+/// Which part of a page of results is wanted.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub struct Page {
+    /// Results to skip.
+    pub offset: usize,
+    /// Results wanted at most.
+    pub limit: usize,
+}
+
+impl Page {
+    /// The first `limit` results.
+    pub fn first(limit: usize) -> Page {
+        Page { offset: 0, limit }
+    }
+}
+
+/// Why an entry was found, in rank order.
+#[derive(Clone, Copy, Debug, PartialEq, Eq, PartialOrd, Ord)]
+pub enum MatchKind {
+    /// The gloss is the text.
+    GlossExact,
+    /// The gloss starts with the text.
+    GlossPrefix,
+    /// The gloss contains the text.
+    GlossSubstring,
+    /// A tag is the text.
+    Tag,
+    /// A tag or the notes contain the text.
+    Notes,
+    /// The notation is the sequence.
+    NotationExact,
+    /// The notation starts with the sequence.
+    NotationPrefix,
+    /// The notation contains the sequence.
+    Notation,
+    /// No text or sequence was asked for: every entry passing the filters.
+    Listed,
+}
+
+impl MatchKind {
+    fn from_rank(rank: i64) -> MatchKind {
+        match rank {
+            0 => MatchKind::GlossExact,
+            1 => MatchKind::GlossPrefix,
+            2 => MatchKind::GlossSubstring,
+            3 => MatchKind::Tag,
+            4 => MatchKind::Notes,
+            5 => MatchKind::NotationExact,
+            6 => MatchKind::NotationPrefix,
+            7 => MatchKind::Notation,
+            _ => MatchKind::Listed,
+        }
+    }
+}
+
+/// What a result list shows of an entry (the full entry is one [`Lexicon::get`] away).
+#[derive(Clone, Debug, PartialEq, Eq)]
+pub struct EntrySummary {
+    /// Stable id.
+    pub id: EntryId,
+    /// Gloss.
+    pub gloss: String,
+    /// HamNoSys text (empty for gestural-only signs).
+    pub hamnosys: String,
+    /// Review status.
+    pub status: Status,
+    /// Number of diagnostics (errors and warnings).
+    pub diagnostics: usize,
+    /// Number of those that are errors.
+    pub errors: usize,
+    /// Current version.
+    pub version: i64,
+    /// Last change.
+    pub modified: Timestamp,
+}
+
+/// One result.
+#[derive(Clone, Debug, PartialEq, Eq)]
+pub struct Hit {
+    /// The entry found.
+    pub entry: EntrySummary,
+    /// Why it was found.
+    pub matched: MatchKind,
+}
+
+/// One page of results.
+#[derive(Clone, Debug, PartialEq, Eq)]
+pub struct SearchResults {
+    /// How many entries match in all (for "1–50 of 1,234").
+    pub total: usize,
+    /// The page asked for, best first.
+    pub hits: Vec<Hit>,
+}
+
+/// SQL with positional parameters collected as it is written.
+#[derive(Default)]
+struct Sql {
+    values: Vec<Value>,
+}
+
+impl Sql {
+    /// A placeholder bound to `value`.
+    fn bind(&mut self, value: impl Into<Value>) -> String {
+        self.values.push(value.into());
+        format!("?{}", self.values.len())
+    }
+}
+
+/// An FTS5 query matching `needle` as a substring of the given columns.
+fn fts_phrase(columns: &str, needle: &str) -> String {
+    format!("{{{columns}}} : \"{}\"", needle.replace('"', "\"\""))
+}
+
+impl Lexicon {
+    /// One page of the entries matching `query`, best first.
+    pub fn search(&self, query: &Query, page: Page) -> Result<SearchResults, LexiconError> {
+        let mut sql = Sql::default();
+        let text = fold(query.text.trim());
+        let notation = query.notation.as_str();
+        let text_condition = (!text.is_empty()).then(|| text_match(&mut sql, &text));
+        let notation_condition = (!notation.is_empty()).then(|| sequence_match(&mut sql, notation));
+        let mut conditions: Vec<String> = Vec::new();
+        match (&text_condition, &notation_condition) {
+            (Some(t), Some(n)) => conditions.push(format!("(({t}) OR ({n}))")),
+            (Some(t), None) => conditions.push(t.clone()),
+            (None, Some(n)) => conditions.push(n.clone()),
+            (None, None) => {}
+        }
+        for filter in &query.filters {
+            conditions.push(match filter {
+                NotationCriterion::Contains(sequence) => sequence_match(&mut sql, sequence),
+                NotationCriterion::Uses(symbol) => uses_symbol(&mut sql, *symbol),
+            });
+        }
+        if let Some(status) = query.status {
+            let placeholder = sql.bind(status.as_str().to_string());
+            conditions.push(format!("e.status = {placeholder}"));
+        }
+        let where_clause = if conditions.is_empty() {
+            String::new()
+        } else {
+            format!("WHERE {}", conditions.join(" AND "))
+        };
+        let total = self.count_matching(&where_clause, &sql.values)?;
+        let rank = rank_expression(&mut sql, &text, text_condition.as_deref(), notation);
+        let order = if rank.is_empty() {
+            "e.gloss_fold, e.num".to_string()
+        } else {
+            "rank, e.gloss_fold, e.num".to_string()
+        };
+        let rank_column = if rank.is_empty() {
+            "8".to_string()
+        } else {
+            rank
+        };
+        let limit = sql.bind(page.limit as i64);
+        let offset = sql.bind(page.offset as i64);
+        let statement_text = format!(
+            "SELECT e.id, e.gloss, e.hamnosys, e.status, json_array_length(e.diagnostics), \
+             e.error_count, e.version, e.modified, {rank_column} AS rank \
+             FROM entry e {where_clause} ORDER BY {order} LIMIT {limit} OFFSET {offset}"
+        );
+        let mut statement = self
+            .connection
+            .prepare_cached(&statement_text)
+            .map_err(|error| self.sql_error(error))?;
+        let hits = statement
+            .query_map(params_from_iter(sql.values.iter()), |row| {
+                let status: String = row.get(3)?;
+                Ok(Hit {
+                    entry: EntrySummary {
+                        id: EntryId::from_parts_unchecked(row.get(0)?),
+                        gloss: row.get(1)?,
+                        hamnosys: row.get(2)?,
+                        status: status.parse().unwrap_or_default(),
+                        diagnostics: row.get::<_, i64>(4)? as usize,
+                        errors: row.get::<_, i64>(5)? as usize,
+                        version: row.get(6)?,
+                        modified: Timestamp(row.get(7)?),
+                    },
+                    matched: MatchKind::from_rank(row.get(8)?),
+                })
+            })
+            .and_then(|rows| rows.collect::<rusqlite::Result<Vec<Hit>>>())
+            .map_err(|error| self.sql_error(error))?;
+        Ok(SearchResults { total, hits })
+    }
+
+    /// Every entry, in gloss order, one page at a time.
+    pub fn list(&self, page: Page) -> Result<SearchResults, LexiconError> {
+        self.search(&Query::default(), page)
+    }
+
+    fn count_matching(&self, where_clause: &str, values: &[Value]) -> Result<usize, LexiconError> {
+        let statement_text = format!("SELECT count(*) FROM entry e {where_clause}");
+        self.connection
+            .prepare_cached(&statement_text)
+            .and_then(|mut statement| {
+                statement.query_row(params_from_iter(values.iter()), |row| row.get::<_, i64>(0))
+            })
+            .map(|n| n as usize)
+            .map_err(|error| self.sql_error(error))
+    }
+}
+
+/// Entries whose folded gloss, tags or notes contain the folded `text`.
+fn text_match(sql: &mut Sql, text: &str) -> String {
+    if text.chars().count() >= TRIGRAM {
+        let phrase = sql.bind(fts_phrase("gloss tags notes", text));
+        format!("e.num IN (SELECT rowid FROM entry_text WHERE entry_text MATCH {phrase})")
+    } else {
+        // Too short for the trigram index: glosses and tag prefixes only (a one- or
+        // two-letter fragment of running notes text would match nearly everything).
+        let needle = sql.bind(text.to_string());
+        let upper = sql.bind(format!("{text}{}", char::MAX));
+        format!(
+            "(instr(e.gloss_fold, {needle}) > 0 OR e.num IN (SELECT entry FROM entry_tag \
+             WHERE tag_fold >= {needle} AND tag_fold < {upper}))"
+        )
+    }
+}
+
+/// Entries whose notation contains `sequence`.
+fn sequence_match(sql: &mut Sql, sequence: &str) -> String {
+    if sequence.chars().count() >= TRIGRAM {
+        let phrase = sql.bind(fts_phrase("hamnosys", sequence));
+        format!("e.num IN (SELECT rowid FROM entry_text WHERE entry_text MATCH {phrase})")
+    } else {
+        let first = sequence.chars().next().expect("sequence is not empty");
+        let posting = uses_symbol(sql, first);
+        let needle = sql.bind(sequence.to_string());
+        format!("({posting} AND instr(e.hamnosys, {needle}) > 0)")
+    }
+}
+
+/// Entries whose notation uses `symbol`.
+fn uses_symbol(sql: &mut Sql, symbol: char) -> String {
+    let code = sql.bind(i64::from(u32::from(symbol)));
+    format!("e.num IN (SELECT entry FROM entry_symbol WHERE symbol = {code})")
+}
+
+/// The rank of a matching row (see the module documentation); empty when every row ranks
+/// the same.
+fn rank_expression(
+    sql: &mut Sql,
+    text: &str,
+    text_condition: Option<&str>,
+    notation: &str,
+) -> String {
+    if let Some(text_condition) = text_condition {
+        let needle = sql.bind(text.to_string());
+        let length = sql.bind(text.chars().count() as i64);
+        let notation_only = if notation.is_empty() {
+            String::new()
+        } else {
+            format!("WHEN NOT ({text_condition}) THEN 7 ")
+        };
+        return format!(
+            "CASE {notation_only}WHEN e.gloss_fold = {needle} THEN 0 \
+             WHEN substr(e.gloss_fold, 1, {length}) = {needle} THEN 1 \
+             WHEN instr(e.gloss_fold, {needle}) > 0 THEN 2 \
+             WHEN EXISTS (SELECT 1 FROM entry_tag t WHERE t.entry = e.num AND t.tag_fold = {needle}) THEN 3 \
+             ELSE 4 END"
+        );
+    }
+    if !notation.is_empty() {
+        let sequence = sql.bind(notation.to_string());
+        let length = sql.bind(notation.chars().count() as i64);
+        return format!(
+            "CASE WHEN e.hamnosys = {sequence} THEN 5 \
+             WHEN substr(e.hamnosys, 1, {length}) = {sequence} THEN 6 ELSE 7 END"
+        );
+    }
+    String::new()
+}
