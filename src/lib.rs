@@ -8,3 +8,4 @@
 
 pub mod lexicon;
 pub mod notation;
+pub mod sigml;
