@@ -1,32 +1,46 @@
-//! Search on real notation (324 HamNoSys strings from the hearai project): every search is
-//! checked against an answer computed independently from the fixture file.
+//! Search on real notation (324 named HamNoSys strings from the hearai project, imported as a
+//! `name<TAB>hamnosys` sign list): every search is checked against an answer computed
+//! independently from the corpus file.
 
-use signloom::lexicon::import::{Duplicates, read_text};
+use signloom::lexicon::import::{Duplicates, read_source};
 use signloom::lexicon::{
     EntryData, Lexicon, MatchKind, NotationCriterion, Page, Query, Role, fold,
 };
 use std::collections::BTreeSet;
 
-const FIXTURE: &str = "tests/corpora/lexicon-hearai/hearai.txt";
+/// hearai's `NAME START END FLAG SPLIT HAMNOSYS` lines.
+const CORPUS: &str = "tests/corpora/hearai/test_source.txt";
 
-/// (gloss, hamnosys) of every line of the fixture.
+/// (name, hamnosys) of every line of the corpus.
 fn fixture() -> Vec<(String, String)> {
-    std::fs::read_to_string(FIXTURE)
+    std::fs::read_to_string(CORPUS)
         .unwrap()
         .lines()
+        .filter(|line| !line.trim().is_empty())
         .map(|line| {
-            let (gloss, notation) = line.split_once('\t').unwrap();
-            (gloss.to_string(), notation.to_string())
+            let fields: Vec<&str> = line.split(' ').collect();
+            (fields[0].to_string(), fields[fields.len() - 1].to_string())
         })
+        .collect()
+}
+
+/// The corpus as a sign list.
+fn sign_list() -> String {
+    fixture()
+        .into_iter()
+        .map(|(gloss, notation)| format!("{gloss}\t{notation}\n"))
         .collect()
 }
 
 fn imported() -> (tempfile::TempDir, Lexicon) {
     let dir = tempfile::tempdir().unwrap();
     let mut lexicon = Lexicon::open_or_create(dir.path().join("hearai.sqlite")).unwrap();
-    let text = std::fs::read_to_string(FIXTURE).unwrap();
     let report = lexicon
-        .import_signs(read_text(FIXTURE, &text), Duplicates::Skip, &mut |_| {})
+        .import_signs(
+            read_source("hearai.txt", &sign_list()).unwrap(),
+            Duplicates::Skip,
+            &mut |_| {},
+        )
         .unwrap();
     assert_eq!(report.imported.len(), fixture().len());
     (dir, lexicon)

@@ -1,7 +1,8 @@
 //! What a lexicon entry is: the fields a transcriber edits ([`EntryData`]) and the record the
 //! store keeps around them ([`Entry`]: stable id, version, times, authorship, diagnostics).
 
-use crate::notation::{self, Diagnostic, Severity};
+use crate::notation::{Diagnostic, Severity};
+use crate::sigml::{self, HnsSign, Position, Sign, SignBody};
 use serde::{Deserialize, Serialize};
 use std::fmt;
 use std::str::FromStr;
@@ -175,8 +176,9 @@ pub struct EntryData {
     pub hamnosys: String,
     /// The HNS non-manual part, kept as the `<hamnosys_nonmanual>` element's XML, verbatim.
     pub nonmanual: Option<String>,
-    /// For a sign written in gestural SiGML: the `<hamgestural_sign>` element's XML, verbatim.
-    pub gestural: Option<String>,
+    /// For a sign that is not an `hns_sign` (a `hamgestural_sign`, or another SiGML unit such
+    /// as a legacy `sigmlsign`): its element's XML, kept and exported as it is.
+    pub unit_xml: Option<String>,
     /// Free notes.
     pub notes: String,
     /// Review status.
@@ -200,16 +202,22 @@ impl EntryData {
         }
     }
 
-    /// The diagnostics of the notation as it now stands plus those kept from the import. A
-    /// gestural-only sign has no HamNoSys to check.
+    /// The diagnostics of the notation as it now stands (as `sigml::diagnose` gives them, so
+    /// the lexicon, `check` and the editor agree) plus those kept from the import. A sign held
+    /// as another SiGML unit has no HamNoSys to check.
     pub fn diagnostics(&self) -> Vec<StoredDiagnostic> {
         let mut found: Vec<StoredDiagnostic> = Vec::new();
-        if !(self.hamnosys.is_empty() && self.gestural.is_some()) {
+        if !(self.hamnosys.is_empty() && self.unit_xml.is_some()) {
+            let sign = Sign {
+                body: SignBody::Hns(HnsSign::from_text(self.gloss.as_str(), &self.hamnosys)),
+                position: Position::default(),
+                diagnostics: Vec::new(),
+            };
             found.extend(
-                notation::parse(&self.hamnosys)
+                sigml::diagnose(&sign)
                     .diagnostics
                     .iter()
-                    .map(StoredDiagnostic::from),
+                    .map(|d| StoredDiagnostic::from(&d.diagnostic)),
             );
         }
         found.extend(self.import_diagnostics.iter().cloned());

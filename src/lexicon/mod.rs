@@ -5,11 +5,12 @@
 //!
 //! Files: `entry` (the data model), `store` (opening safely, reading), `write` (changes with
 //! revisions), `history`, `autosave`, `query` + `search`, `fold` (case/accent folding),
-//! `schema` (migrations), `rows` (row mapping), `import`, `error`.
+//! `schema` (migrations), `rows` (row mapping), `import`, `export`, `error`.
 
 mod autosave;
 mod entry;
 mod error;
+mod export;
 mod fold;
 mod history;
 pub mod import;
@@ -23,6 +24,7 @@ mod write;
 pub use autosave::Autosaved;
 pub use entry::{Entry, EntryData, EntryId, Source, Status, StoredDiagnostic, Timestamp};
 pub use error::LexiconError;
+pub use export::{Selection, document_of, export_files};
 pub use fold::fold;
 pub use history::{Action, Revision};
 pub use query::{NotationCriterion, Query, Role};

@@ -9,7 +9,7 @@ use serde::de::DeserializeOwned;
 
 /// The columns [`entry_from_row`] reads, in its order.
 pub const ENTRY_COLUMNS: &str = "id, version, gloss, sign_language, gloss_language, hamnosys, \
-     nonmanual, gestural, notes, status, tags, source, import_diagnostics, author, modified_by, \
+     nonmanual, unit_xml, notes, status, tags, source, import_diagnostics, author, modified_by, \
      created, modified, diagnostics";
 
 /// Reads an entry from a row selected with [`ENTRY_COLUMNS`].
@@ -24,7 +24,7 @@ pub fn entry_from_row(row: &Row<'_>) -> rusqlite::Result<Entry> {
             gloss_language: row.get(4)?,
             hamnosys: row.get(5)?,
             nonmanual: row.get(6)?,
-            gestural: row.get(7)?,
+            unit_xml: row.get(7)?,
             notes: row.get(8)?,
             status: status
                 .parse::<Status>()

@@ -35,7 +35,7 @@ const MIGRATIONS: &[&str] = &[
         nonmanual TEXT,
         source TEXT,
         import_diagnostics TEXT NOT NULL,
-        gestural TEXT
+        unit_xml TEXT
     );
     CREATE INDEX entry_by_gloss_fold ON entry (gloss_fold);
     CREATE INDEX entry_by_gloss ON entry (gloss, hamnosys);

@@ -233,7 +233,7 @@ pub(crate) fn replace_entry(
     author: &str,
     action: Action,
 ) -> rusqlite::Result<Option<Entry>> {
-    if data.hamnosys != current.data.hamnosys || data.gestural != current.data.gestural {
+    if data.hamnosys != current.data.hamnosys || data.unit_xml != current.data.unit_xml {
         // Import diagnostics describe the notation as imported; once it is edited they no
         // longer say anything about it.
         data.import_diagnostics.clear();
@@ -272,7 +272,7 @@ pub(crate) fn replace_entry(
 /// The entry columns, in the placeholder order `?1`…`?20` that [`row_values`] follows.
 const ROW_COLUMNS: &str = "id, gloss, gloss_fold, version, status, sign_language, \
      gloss_language, hamnosys, notes, tags, author, modified_by, created, modified, \
-     diagnostics, error_count, nonmanual, source, import_diagnostics, gestural";
+     diagnostics, error_count, nonmanual, source, import_diagnostics, unit_xml";
 
 /// Values of [`ROW_COLUMNS`] for `entry`.
 fn row_values(entry: &Entry) -> Vec<rusqlite::types::Value> {
@@ -301,7 +301,7 @@ fn row_values(entry: &Entry) -> Vec<rusqlite::types::Value> {
         optional(data.nonmanual.clone()),
         optional(data.source.as_ref().map(to_json)),
         Value::Text(to_json(&data.import_diagnostics)),
-        optional(data.gestural.clone()),
+        optional(data.unit_xml.clone()),
     ]
 }
 

@@ -1,11 +1,11 @@
 //! Bringing signs into a lexicon: from HamNoSys text files (`text`), SiGML files and folders of
-//! them (`sigml`). Nothing is dropped: a sign that does not parse comes in as a draft carrying
+//! them, all read by `read` through the `sigml` module. Nothing is dropped: a sign that does not parse comes in as a draft carrying
 //! its diagnostics (and its original text when reading it lost something); a sign already in
 //! the lexicon with the same gloss and notation is reported as a duplicate.
 
-mod text;
+mod read;
 
-pub use text::read_text;
+pub use read::read_source;
 
 use super::entry::{EntryData, EntryId, Status, Timestamp};
 use super::error::LexiconError;
@@ -121,7 +121,10 @@ impl Lexicon {
         for path in expand_folders(paths, &mut unreadable) {
             match std::fs::read(&path) {
                 Ok(bytes) => match String::from_utf8(bytes) {
-                    Ok(text) => signs.extend(read_source(&path.display().to_string(), &text)),
+                    Ok(text) => match read_source(&path.display().to_string(), &text) {
+                        Ok(read) => signs.extend(read),
+                        Err(reason) => unreadable.push(UnreadableFile { path, reason }),
+                    },
                     Err(error) => unreadable.push(UnreadableFile {
                         path,
                         reason: format!(
@@ -202,11 +205,6 @@ impl Lexicon {
     }
 }
 
-/// The signs of one file's text: SiGML when it looks like XML, HamNoSys text otherwise.
-pub fn read_source(file: &str, text: &str) -> Vec<IncomingSign> {
-    read_text(file, text)
-}
-
 /// Files to read: each path given, with folders replaced by their `.sigml` files.
 fn expand_folders(paths: &[PathBuf], unreadable: &mut Vec<UnreadableFile>) -> Vec<PathBuf> {
     let mut files = Vec::new();
@@ -244,13 +242,13 @@ fn is_sigml_file(path: &Path) -> bool {
 fn find_duplicate(tx: &Transaction<'_>, data: &EntryData) -> rusqlite::Result<Option<EntryId>> {
     tx.prepare_cached(
         "SELECT id FROM entry WHERE gloss = ?1 AND hamnosys = ?2 \
-         AND coalesce(gestural, '') = ?3 LIMIT 1",
+         AND coalesce(unit_xml, '') = ?3 LIMIT 1",
     )?
     .query_row(
         params![
             data.gloss,
             data.hamnosys,
-            data.gestural.as_deref().unwrap_or("")
+            data.unit_xml.as_deref().unwrap_or("")
         ],
         |row| row.get::<_, String>(0),
     )
