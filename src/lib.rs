@@ -7,3 +7,4 @@
 //! The editor ([`app`]) re-runs the pipeline on every edit.
 
 pub mod notation;
+pub mod phonology;
