@@ -8,3 +8,4 @@
 
 pub mod notation;
 pub mod phonology;
+pub mod sigml;

@@ -273,7 +273,7 @@ impl HandConfig {
 #[derive(Clone, Debug, PartialEq)]
 pub enum HandConfigStep {
     /// A `handconfig` that applies to the hand(s) the sign uses.
-    Shared(HandConfig),
+    Shared(Box<HandConfig>),
     /// A `split_handconfig`: dominant first, then non-dominant.
     Split {
         /// What the dominant hand does.
