@@ -38,6 +38,18 @@ macro_rules! keyword_enum {
             }
         }
 
+        impl $crate::phonology::keyword::Keyword for $name {
+            const ALL: &'static [$name] = $name::ALL;
+
+            fn parse(text: &str) -> Option<$name> {
+                $name::parse(text)
+            }
+
+            fn as_str(self) -> &'static str {
+                $name::as_str(self)
+            }
+        }
+
         impl std::fmt::Display for $name {
             fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
                 f.write_str(self.as_str())
@@ -47,3 +59,14 @@ macro_rules! keyword_enum {
 }
 
 pub(crate) use keyword_enum;
+
+/// A closed vocabulary of SiGML attribute values (every `keyword_enum!` type), so readers and
+/// writers can treat them alike.
+pub trait Keyword: Copy + 'static {
+    /// Every value.
+    const ALL: &'static [Self];
+    /// The value spelled `text`, if any.
+    fn parse(text: &str) -> Option<Self>;
+    /// The SiGML spelling.
+    fn as_str(self) -> &'static str;
+}

@@ -266,8 +266,10 @@ pub enum Location {
     Hand(HandLocation),
     /// The hands relative to each other.
     Constellation(HandConstellation),
-    /// Dominant and non-dominant hand each have their own location (`split_location`).
-    Split(Box<(Location, Location)>),
+    /// Dominant and non-dominant hand each have their own location (`split_location`). The
+    /// non-dominant one is `None` when a file gives only the dominant hand's (the NGT lexicon
+    /// does this once): the non-dominant hand then stays where it is.
+    Split(Box<(Location, Option<Location>)>),
     /// A location tagged earlier with this name (`use_locname`, HamNoSys digit +
     /// `hamcorefref`).
     UseName(String),

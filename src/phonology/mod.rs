@@ -8,7 +8,7 @@
 pub mod direction;
 pub mod hand;
 pub mod joints;
-mod keyword;
+pub mod keyword;
 pub mod location;
 pub mod motion;
 pub mod nonmanual;

@@ -261,8 +261,10 @@ pub enum MotionKind {
     Sequence(Vec<Motion>),
     /// The dominant hand does the first, the non-dominant the second (`split_motion`).
     Split(Box<(Motion, Motion)>),
-    /// A motion ending in a target posture (`tgt_motion`).
-    Target(Box<Motion>, Posture),
+    /// A motion ending in a target posture (`tgt_motion`). The motion is `None` when a file
+    /// gives only the target (the NGT lexicon does, with the motion commented out): the hands
+    /// move to the posture by the most direct path.
+    Target(Option<Box<Motion>>, Posture),
     /// A repeated motion (`rpt_motion`).
     Repeat(Box<Motion>, Repetition),
     /// A motion of another articulator (`nonman_motion`): the configuration names it.

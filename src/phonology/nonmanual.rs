@@ -159,9 +159,10 @@ pub struct Tier {
     pub unknown: UnknownAttributes,
 }
 
-/// `sign_nonmanual`: the tiers present, in canonical order.
+/// `sign_nonmanual`: the tiers present.
 #[derive(Clone, Debug, Default, PartialEq)]
 pub struct Nonmanual {
-    /// Tiers as read (the writer emits them in [`TierKind`] order).
+    /// Tiers in the order read and written (the DTD lists them in [`TierKind`] order; real
+    /// files do not always follow it, and the order carries no meaning).
     pub tiers: Vec<Tier>,
 }

@@ -12,12 +12,16 @@ pub struct Posture {
     pub hands: Vec<HandConfigStep>,
     /// Where the hands are; `None` = unchanged (a target) or the default (an initial posture).
     pub location: Option<Location>,
+    /// Locations a file gave before `location` in the same posture (the DTD allows one; the
+    /// NGT lexicon has two signs with two). The last one counts, as later attributes override
+    /// earlier ones; the earlier ones are kept only so that writing the sign back loses nothing.
+    pub overridden_locations: Vec<Location>,
 }
 
 impl Posture {
     /// True when the posture says nothing (a target that only changes nothing).
     pub fn is_empty(&self) -> bool {
-        self.hands.is_empty() && self.location.is_none()
+        self.hands.is_empty() && self.location.is_none() && self.overridden_locations.is_empty()
     }
 
     /// The combined configuration of the dominant hand (shared and dominant split steps

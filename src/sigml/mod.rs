@@ -11,6 +11,7 @@
 //! Symbol positions are element positions inside `hamnosys_manual`, so notation spans and
 //! SiGML positions agree. See docs/sigml.md for the choices made.
 
+pub mod gestural;
 pub mod model;
 pub mod names;
 pub mod nonmanual;
