@@ -131,6 +131,37 @@ impl fmt::Display for Digits {
     }
 }
 
+/// Where a thumb lies between the fingers (`thumbbetween`): between two named fingers
+/// (HamNoSys `FINGER hambetween FINGER`, written `"23"`), or between the fingers without saying
+/// which (a lone `hambetween` in the finger specification, written `"true"`).
+#[derive(Clone, Debug, PartialEq, Eq, Hash)]
+pub enum ThumbBetween {
+    /// Between these fingers.
+    Fingers(Digits),
+    /// Between the selected fingers, unspecified.
+    Unspecified,
+}
+
+impl ThumbBetween {
+    /// Reads `"23"` or `"true"`.
+    pub fn parse(text: &str) -> Result<ThumbBetween, DigitsError> {
+        if text == "true" {
+            Ok(ThumbBetween::Unspecified)
+        } else {
+            Digits::parse(text).map(ThumbBetween::Fingers)
+        }
+    }
+}
+
+impl fmt::Display for ThumbBetween {
+    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
+        match self {
+            ThumbBetween::Fingers(digits) => digits.fmt(f),
+            ThumbBetween::Unspecified => f.write_str("true"),
+        }
+    }
+}
+
 /// One `handconfig` element: shape (with its "between" second shape), thumb, bending, finger
 /// specials, and orientation. `None` means "not said here" (an earlier handconfig or the
 /// defaults apply); flags are false unless the attribute says `true`.
@@ -170,8 +201,8 @@ pub struct HandConfig {
     pub second_contact_pair: Option<Digits>,
     /// Which parts of the second pair touch.
     pub second_contact_kind: Option<FingerPart>,
-    /// The thumb lies between these two fingers (`thumbbetween`).
-    pub thumb_between: Option<Digits>,
+    /// The thumb lies between fingers (`thumbbetween`).
+    pub thumb_between: Option<ThumbBetween>,
     /// The thumb is enclosed by the fingers (`thumbenclosed`).
     pub thumb_enclosed: bool,
     /// Part of the thumb in contact with the fingers (`thumbcontact`).

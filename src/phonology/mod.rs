@@ -10,6 +10,7 @@ pub mod hand;
 pub mod joints;
 pub mod keyword;
 pub mod location;
+pub mod lower;
 pub mod motion;
 pub mod nonmanual;
 pub mod posture;
@@ -17,11 +18,14 @@ pub mod sign;
 pub mod unknown;
 
 pub use direction::{Direction, EllipseDirection, PlaneDirection};
-pub use hand::{CeeOpening, Digits, FingerPart, HandConfig, HandConfigStep, Handshape};
+pub use hand::{
+    CeeOpening, Digits, FingerPart, HandConfig, HandConfigStep, Handshape, ThumbBetween,
+};
 pub use joints::{BEND_NAMES, BendCode, THUMB_NAMES, ThumbCode};
 pub use location::{
     BodyArmLocation, BodySite, Contact, HandConstellation, HandLocation, HandSite, Location, Side,
 };
+pub use lower::{lower, lower_parsed};
 pub use motion::{Motion, MotionCommon, MotionKind, Repetition, RepetitionKind, Size, Timing};
 pub use nonmanual::{Nonmanual, NonmanualItem, Tier, TierKind, TierStep};
 pub use posture::Posture;

@@ -2,7 +2,7 @@
 
 use super::attributes::{Attributes, child_elements};
 use super::diagnostic::{IssueKind, Report};
-use crate::phonology::hand::{HandConfig, HandConfigStep};
+use crate::phonology::hand::{HandConfig, HandConfigStep, ThumbBetween};
 use crate::phonology::joints::{BEND_NAMES, BendCode, THUMB_NAMES, ThumbCode};
 use crate::phonology::location::{BodyArmLocation, HandConstellation, HandLocation, Location};
 use crate::phonology::posture::Posture;
@@ -113,7 +113,7 @@ pub(super) fn read_handconfig(element: &Element, report: &mut Report) -> HandCon
         contact_kind: a.keyword(report, "contactkind"),
         second_contact_pair: a.digits(report, "second_contactpair"),
         second_contact_kind: a.keyword(report, "second_contactkind"),
-        thumb_between: a.digits(report, "thumbbetween"),
+        thumb_between: a.value(report, "thumbbetween", ThumbBetween::parse),
         thumb_enclosed: a.flag(report, "thumbenclosed"),
         thumb_contact: a.keyword(report, "thumbcontact"),
         opposed_finger: a.digits(report, "opposedfinger"),
