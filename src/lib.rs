@@ -8,4 +8,5 @@
 
 pub mod lexicon;
 pub mod notation;
+pub mod phonology;
 pub mod sigml;
