@@ -1,0 +1,16 @@
+//! Objective checks of synthesized signing (reference: `avatars-animation.md` §5).
+//!
+//! Owns the measures, not the data they are applied to: smoothness of a sampled path
+//! ([`jerk`]), joint-limit excess ([`limits`]), capsule distance and penetration
+//! ([`capsule`]) and the angle between two directions ([`angle`]). The arm IK uses the same
+//! capsule distance for its torso clearance, so what the solver avoids is what the check flags.
+
+pub mod angle;
+pub mod capsule;
+pub mod jerk;
+pub mod limits;
+
+pub use angle::angle_between;
+pub use capsule::{Capsule, SegmentClosest, closest_points_on_segments};
+pub use jerk::{JerkError, JerkNormalisation, log_dimensionless_jerk};
+pub use limits::{ExcessSummary, JointRange, summarize_excess};

@@ -1,0 +1,177 @@
+//! Choosing the swivel angle ψ (§3.2, Kennaway 2001): the elbow hangs a little out from the
+//! shoulder–wrist line, swings further out as the wrist crosses the body and as it rises,
+//! and is pushed out of the torso and head when the preferred angle would put it there or
+//! would break the shoulder's limits.
+
+use glam::Vec3;
+
+use super::limits::ShoulderAngles;
+use super::two_bone::{BodyAxes, ElbowCircle, RestArm, solve_on_circle};
+use crate::metrics::Capsule;
+use crate::synth::Side;
+
+/// ψ for a relaxed arm with the wrist in front of its own shoulder: 15°, inside the 10–25°
+/// of relaxed arms (§3.2) and near the incumbent's 10–20° "elbow direction" defaults.
+pub const SWIVEL_RELAXED: f32 = 15.0_f32.to_radians();
+/// ψ for reaches to the opposite shoulder, ear or cheek: 65°, inside §3.2's 60–80°.
+pub const SWIVEL_CROSSED: f32 = 65.0_f32.to_radians();
+/// Crossing (wrist displacement toward the midline in half-shoulder-widths) at which the
+/// elbow starts to swing out: half way to the midline.
+const CROSSING_START: f32 = 0.5;
+/// Crossing at which the elbow is fully out: the wrist one half-width past the midline,
+/// i.e. in front of the opposite shoulder.
+const CROSSING_FULL: f32 = 2.0;
+/// Extra ψ per arm length the wrist rises above the shoulder: raised hands lift the elbow
+/// (§3.2); 30° per arm length matches the incumbent's "up 30°" elbow default.
+const SWIVEL_PER_RAISE: f32 = 30.0_f32.to_radians();
+/// Largest ψ the heuristic asks for: beyond 90° the elbow would be above the line.
+const SWIVEL_MAX: f32 = 90.0_f32.to_radians();
+/// Step of the search outward/inward from the preferred ψ when it is infeasible.
+const SEARCH_STEP: f32 = 5.0_f32.to_radians();
+/// How far the search goes either way from the preferred ψ.
+const SEARCH_SPAN: f32 = 150.0_f32.to_radians();
+/// Bisection rounds refining the feasible boundary: 5°/2⁶ ≈ 0.08°.
+const REFINE_ROUNDS: usize = 6;
+
+/// What the swivel search has to keep the arm clear of.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct SwivelConstraints {
+    /// Torso proxy (capsule); the elbow and the forearm's proximal half keep clear of it.
+    pub torso: Option<Capsule>,
+    /// Head proxy; the elbow and the whole forearm keep clear of it.
+    pub head: Option<Capsule>,
+    /// Upper-arm radius at the elbow (m).
+    pub upper_arm_radius: f32,
+    /// Forearm radius (m).
+    pub forearm_radius: f32,
+    /// Minimum gap wanted between the arm's surface and torso/head (m).
+    pub clearance: f32,
+}
+
+/// The swivel angle chosen and why.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct SwivelChoice {
+    /// The angle used (radians).
+    pub swivel: f32,
+    /// The heuristic's preferred angle before constraints.
+    pub preferred: f32,
+    /// True when no angle satisfied every constraint; `swivel` then has the least violation.
+    pub infeasible: bool,
+}
+
+/// The heuristic ψ (before constraints) for a wrist target: relaxed + crossing + raise.
+///
+/// `midline` is any point of the body's mid-sagittal plane; crossing is measured as the
+/// wrist's displacement from the shoulder toward (and past) it in half-shoulder-widths.
+pub fn preferred_swivel(
+    shoulder: Vec3,
+    wrist: Vec3,
+    midline: Vec3,
+    arm_length: f32,
+    side: Side,
+    body: &BodyAxes,
+) -> f32 {
+    let outward = body.outward(side);
+    let half_width = (shoulder - midline).dot(outward).abs().max(1e-3);
+    let crossing = (shoulder - wrist).dot(outward) / half_width;
+    let f = smoothstep(CROSSING_START, CROSSING_FULL, crossing);
+    let raise = ((wrist - shoulder).dot(body.up) / arm_length.max(1e-3)).max(0.0);
+    (SWIVEL_RELAXED + (SWIVEL_CROSSED - SWIVEL_RELAXED) * f + SWIVEL_PER_RAISE * raise)
+        .min(SWIVEL_MAX)
+}
+
+/// How badly swivel `psi` violates the constraints (0 = acceptable): penetration depths
+/// into the clearance zones plus shoulder limit excess (metres and radians added; both are
+/// only compared with 0 or with each other for the same arm).
+fn violation(
+    circle: &ElbowCircle,
+    shoulder: Vec3,
+    rest: &RestArm,
+    psi: f32,
+    side: Side,
+    body: &BodyAxes,
+    limits: &SwivelConstraints,
+) -> f32 {
+    let elbow = circle.elbow(psi);
+    let mut v = 0.0;
+    let fore_mid = elbow.lerp(circle.wrist, 0.5);
+    if let Some(torso) = &limits.torso {
+        v += (limits.upper_arm_radius + limits.clearance - torso.point_distance(elbow)).max(0.0);
+        v += (limits.forearm_radius + limits.clearance - torso.segment_distance(elbow, fore_mid))
+            .max(0.0);
+    }
+    if let Some(head) = &limits.head {
+        v += (limits.forearm_radius + limits.clearance
+            - head.segment_distance(elbow, circle.wrist))
+        .max(0.0);
+    }
+    let solution = solve_on_circle(circle, shoulder, rest, psi);
+    let angles = ShoulderAngles::from_rotation(
+        solution.shoulder_rotation,
+        rest.upper_arm_axis,
+        rest.hinge_axis,
+        side,
+        body,
+    );
+    v + angles.excess()
+}
+
+/// Choose ψ: the preferred angle if it is feasible, else the feasible angle nearest to it
+/// (searching both ways in 5° steps, then refining the boundary), else the least-bad one.
+#[allow(clippy::too_many_arguments)]
+pub fn choose_swivel(
+    circle: &ElbowCircle,
+    shoulder: Vec3,
+    rest: &RestArm,
+    preferred: f32,
+    side: Side,
+    body: &BodyAxes,
+    limits: &SwivelConstraints,
+) -> SwivelChoice {
+    let bad = |psi: f32| violation(circle, shoulder, rest, psi, side, body, limits);
+    if bad(preferred) == 0.0 {
+        return SwivelChoice {
+            swivel: preferred,
+            preferred,
+            infeasible: false,
+        };
+    }
+    let steps = (SEARCH_SPAN / SEARCH_STEP) as usize;
+    let mut least = (bad(preferred), preferred);
+    for k in 1..=steps {
+        // Outward first: the seed's rule moves the elbow away from the body.
+        for dir in [1.0, -1.0] {
+            let psi = preferred + dir * k as f32 * SEARCH_STEP;
+            let b = bad(psi);
+            if b == 0.0 {
+                let (mut infeasible_psi, mut ok) = (psi - dir * SEARCH_STEP, psi);
+                for _ in 0..REFINE_ROUNDS {
+                    let mid = 0.5 * (infeasible_psi + ok);
+                    if bad(mid) == 0.0 {
+                        ok = mid
+                    } else {
+                        infeasible_psi = mid
+                    }
+                }
+                return SwivelChoice {
+                    swivel: ok,
+                    preferred,
+                    infeasible: false,
+                };
+            }
+            if b < least.0 {
+                least = (b, psi);
+            }
+        }
+    }
+    SwivelChoice {
+        swivel: least.1,
+        preferred,
+        infeasible: true,
+    }
+}
+
+fn smoothstep(edge0: f32, edge1: f32, x: f32) -> f32 {
+    let t = ((x - edge0) / (edge1 - edge0)).clamp(0.0, 1.0);
+    t * t * (3.0 - 2.0 * t)
+}

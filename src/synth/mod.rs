@@ -1,0 +1,20 @@
+//! Synthesis: from targets to joint motion (Kennaway 2001, `docs/synthesis.md`).
+//!
+//! This module owns the kernels the performer is built from, each a pure function or a small
+//! state machine over glam types: the damped joint [`controller`], the ball-joint
+//! [`rotation`] channel, [`time_course`]s, the [`arm`] IK (two-bone with swivel, clavicle,
+//! wrist split, joint limits) and [`handshape`] joint angles from the HamNoSys tables and the
+//! hand's geometry.
+
+pub mod arm;
+pub mod controller;
+pub mod rotation;
+pub mod side;
+pub mod time_course;
+
+pub use controller::{
+    ControllerError, ControllerParams, ScalarState, StepCoefficients, VectorState,
+};
+pub use rotation::RotationChannel;
+pub use side::Side;
+pub use time_course::{Kinematics, QuinticCourse, TimeCourseError};
