@@ -7,6 +7,8 @@
 //! The editor ([`app`]) re-runs the pipeline on every edit.
 
 pub mod lexicon;
+pub mod metrics;
 pub mod notation;
 pub mod phonology;
 pub mod sigml;
+pub mod synth;
