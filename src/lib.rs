@@ -10,5 +10,6 @@ pub mod lexicon;
 pub mod metrics;
 pub mod notation;
 pub mod phonology;
+pub mod render;
 pub mod sigml;
 pub mod synth;
