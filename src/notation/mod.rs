@@ -1,5 +1,7 @@
-//! HamNoSys 4 notation: the symbol table, ASCII name entry, diagnostics, and (in the parser
-//! files) the typed sign AST with symbol spans, its parser and its printer.
+//! HamNoSys 4 notation: the symbol table ([`symbols`]), the values symbols stand for
+//! ([`values`]) and their grammar classes ([`tokens`]), ASCII name entry ([`names`]),
+//! diagnostics, the typed sign AST with symbol spans ([`ast`]), its parser ([`parse`]) and
+//! its printer ([`print`]).
 //!
 //! Positions are symbol indices (one HamNoSys character is one symbol), so a span means the
 //! same thing in the PUA text, in a name list and in a SiGML `hamnosys_manual` element list.

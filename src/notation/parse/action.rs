@@ -2,17 +2,18 @@
 //! movements with their modifiers, replacement, and repetitions.
 
 use super::cursor::{Cursor, Expected, NoMatch, Rule};
-use super::hand::{self, BETWEEN, ETC, PAREND, PLUS};
+use super::hand::{self, BETWEEN, PAREND, PLUS};
 use super::location::{self, SEQ_BEGIN, SEQ_END};
+use super::repetition;
 use crate::notation::ast::*;
 use crate::notation::tokens::Class;
-use crate::notation::values::{Digit, Direction, EllipseDirection, Repeat, Size};
+use crate::notation::values::{Digit, Direction, EllipseDirection, Size};
 
 pub(super) const MOVEMENT: Expected = Expected::named("a movement");
-const SIZE: Expected = Expected::named("a size (`hamsmallmod`, `hamlargemod`)");
+pub(super) const SIZE: Expected = Expected::named("a size (`hamsmallmod`, `hamlargemod`)");
 const SIZE_CHANGE: Expected = Expected::named("`hamincreasing` or `hamdecreasing`");
 const ARC: Expected = Expected::named("an arc");
-const ELLIPSE: Expected = Expected::named("an ellipse");
+pub(super) const ELLIPSE: Expected = Expected::named("an ellipse");
 const CLOCK: Expected = Expected::named("a clock position");
 const CLOCK_FULL: Expected = Expected::named("`hamclockfull`");
 const MANNER: Expected = Expected::named("a manner (`hamfast`, `hamslow`, …)");
@@ -20,8 +21,8 @@ const SECOND_MOVE: Expected = Expected::with_rule(
     "a second movement direction",
     "`hambetween` after a movement must be followed by a second direction of the same kind",
 );
-const REPEAT: Expected = Expected::named("a repetition");
-const ALTERNATING: Expected = Expected::named("`hamalternatingmotion`");
+pub(super) const REPEAT: Expected = Expected::named("a repetition");
+pub(super) const ALTERNATING: Expected = Expected::named("`hamalternatingmotion`");
 const FINGERPLAY: Expected = Expected::named("`hamfingerplay`");
 const DIGIT: Expected = Expected::named("a digit");
 const BRUSHING: Expected = Expected::named("`hambrushing`");
@@ -37,7 +38,7 @@ const REPLACEMENT_VALUE: Expected = Expected::with_rule(
 const LARGE: Expected = Expected::named("`hamlargemod`");
 const NOMOTION: Expected = Expected::named("`hamnomotion`");
 
-fn pick_size(c: Class) -> Option<Size> {
+pub(super) fn pick_size(c: Class) -> Option<Size> {
     match c {
         Class::Size(s) => Some(s),
         _ => None,
@@ -58,7 +59,7 @@ fn clock(c: Class) -> Option<Direction> {
     }
 }
 
-fn ellipse(c: Class) -> Option<EllipseDirection> {
+pub(super) fn ellipse(c: Class) -> Option<EllipseDirection> {
     match c {
         Class::Ellipse(e) => Some(e),
         _ => None,
@@ -125,7 +126,7 @@ fn nested_action(p: &mut Cursor, two: bool) -> Rule<Action> {
             (ActionKind::Motion(Box::new(motion)), target)
         }
     };
-    let repetition = p.optional(repetition);
+    let repetition = p.optional(repetition::repetition);
     Ok(Action {
         span: p.span_from(start),
         kind,
@@ -408,7 +409,7 @@ fn between_of(
 }
 
 /// `SIZECHG [SIZE]`.
-fn size_change(p: &mut Cursor) -> Option<SizeChangeSpec> {
+pub(super) fn size_change(p: &mut Cursor) -> Option<SizeChangeSpec> {
     let start = p.pos;
     let change = p.take(SIZE_CHANGE, |c| match c {
         Class::SizeChange(s) => Some(s),
@@ -549,90 +550,5 @@ fn brushing(p: &mut Cursor) -> Rule<Brushing> {
         span: p.span_from(start),
         marker,
         location,
-    })
-}
-
-/// `repetition`.
-fn repetition(p: &mut Cursor) -> Rule<Repetition> {
-    let start = p.pos;
-    let repeat = |c| match c {
-        Class::Repeat(r) => Some(r),
-        _ => None,
-    };
-    let kind = if let Some(first) = p.take(REPEAT, repeat) {
-        let etc = p.take_class(ETC, Class::Etc);
-        let second = match etc {
-            None => p.take(REPEAT, repeat),
-            Some(_) => None,
-        };
-        Some(RepetitionKind::Simple { first, second, etc })
-    } else if p.peek() == Some(Class::SeqBegin) {
-        let random = p.attempt(|p| {
-            let start = p.pos;
-            p.need_class(SEQ_BEGIN, Class::SeqBegin)?;
-            p.need_class(REPEAT, Class::Repeat(Repeat::FromStartSeveral))?;
-            p.need_class(ETC, Class::Etc)?;
-            let ellipse = p.need(ELLIPSE, ellipse)?;
-            p.need_class(SEQ_END, Class::SeqEnd)?;
-            Ok(RepetitionKind::Random {
-                span: p.span_from(start),
-                ellipse,
-            })
-        });
-        if let Ok(random) = random {
-            return Ok(Repetition {
-                span: p.span_from(start),
-                kind: Some(random),
-                size_change: None,
-                alternating: Vec::new(),
-            });
-        }
-        Some(p.attempt(base_shift)?)
-    } else {
-        None
-    };
-    let size_change = match kind {
-        Some(_) => size_change(p),
-        None => None,
-    };
-    let mut alternating = Vec::new();
-    while alternating.len() < 2 {
-        match p.take_class(ALTERNATING, Class::Alternating) {
-            Some(span) => alternating.push(span),
-            None => break,
-        }
-    }
-    if kind.is_none() && alternating.is_empty() {
-        return Err(NoMatch);
-    }
-    Ok(Repetition {
-        span: p.span_from(start),
-        kind,
-        size_change,
-        alternating,
-    })
-}
-
-/// `[ REPEAT MOVE [SIZE] [SIZECHG [SIZE]] ]`.
-fn base_shift(p: &mut Cursor) -> Rule<RepetitionKind> {
-    let start = p.pos;
-    p.need_class(SEQ_BEGIN, Class::SeqBegin)?;
-    let repeat = p.need(REPEAT, |c| match c {
-        Class::Repeat(r) => Some(r),
-        _ => None,
-    })?;
-    let shift = p.need(MOVEMENT, |c| match c {
-        Class::Move(d) => Some(d),
-        _ => None,
-    })?;
-    let size = p.take(SIZE, pick_size);
-    let change = size_change(p);
-    p.need_class(SEQ_END, Class::SeqEnd)?;
-    Ok(RepetitionKind::BaseShift {
-        span: p.span_from(start),
-        repeat,
-        shift,
-        size,
-        size_change: change,
     })
 }

@@ -13,6 +13,7 @@ mod cursor;
 mod extra;
 mod hand;
 mod location;
+mod repetition;
 mod sign;
 
 use super::ast::Sign;
