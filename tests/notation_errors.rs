@@ -204,3 +204,18 @@ fn deeply_nested_brackets_are_an_error_not_a_crash() {
     assert!(errors(&parsed).iter().any(|d| d.message.contains("nested")));
     assert_eq!(print(&parsed), text);
 }
+
+#[test]
+fn orientation_both_inside_and_after_split_hands() {
+    // hearai test_source.txt NDomThumb2-0.
+    let parsed = rejected(
+        "parbegin,finger2,thumbacrossmod,plus,flathand,fingerstraightmod,between,fist,extfingerr,palmd,parend,extfingerr,palmd,cheek,movedo",
+    );
+    let e = errors(&parsed);
+    assert_eq!(e[0].span, Span::at(11));
+    assert!(
+        e[0].message.contains("inside the brackets"),
+        "{}",
+        e[0].message
+    );
+}

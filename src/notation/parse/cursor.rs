@@ -305,6 +305,13 @@ fn repeated_role(found: &Token, previous: &Token) -> Option<String> {
             }
         ));
     }
+    if let (Class::ParEnd, Class::ExtFinger(_) | Class::Palm(_)) = (before, now) {
+        return Some(format!(
+            "{} cannot follow `hamparend`: the orientation is either inside the brackets for each \
+             hand, `( hand + hand )`, or after a bracket of handshapes only, `( shape + shape ) orientation`",
+            quoted(found)
+        ));
+    }
     let what = match (before, now) {
         (Class::ExtFinger(_), Class::ExtFinger(_)) => {
             return Some(format!(
