@@ -575,3 +575,26 @@ fn every_node_span_lies_inside_its_sign() {
     assert_eq!(s.actions[0].span.start, 5);
     assert_eq!(s.actions[0].repetition.as_ref().unwrap().span.start, 10);
 }
+
+#[test]
+fn realistic_dictionary_signs() {
+    for names in [
+        "symmlr,flathand,extfingerul,palmdl,shoulders,parbegin,movedr,replace,palmd,parend",
+        "finger2,thumboutmod,extfingeruo,palml,chin,touch,moveo",
+        "ceeall,extfingeror,palml,chest,lrbeside,close,moveu,arcl",
+        "flathand,between,finger2345,extfingero,palml,shoulders,lrat,armextended",
+        "pinch12open,extfingeruo,palml,chin,parbegin,moveo,replace,pinch12,parend,repeatfromstart",
+        "symmlr,flathand,extfingero,palmd,parbegin,fingertip,plus,fingertip,parend,touch,chest,moveo",
+        "finger2,extfingeru,palml,forehead,touch,movedo,smallmod,repeatfromstartseveral",
+        "nondominant,flathand,extfingero,palmu,circleo,clockul,clockfull",
+        "fist,thumboutmod,extfingerul,palmdl,shouldertop,lrat,touch,seqbegin,movedr,moveur,seqend",
+        "parbegin,flathand,extfingerol,palml,plus,flathand,extfingeror,palmr,parend,parbegin,fingertip,plus,palm,parend,touch",
+        "symmlr,finger2,extfingeruo,palmdl,shoulders,parbegin,moveo,plus,movei,parend,repeatreverse",
+        "flathand,extfingero,palmu,neutralspace,moveo,fast",
+        "symmpar,alternatingmotion,flathand,extfingero,palmd,stomach,movedo,smallmod,repeatcontinueseveral",
+        "finger23spread,extfingeru,palmdr,eyes,lrbeside,close,moveo,arcu,replace,finger23,fingerhookmod",
+        "nomotion,finger2,extfingero,palml,lips,doublebent,touch,movei,smallmod",
+    ] {
+        notation_support::accepted(names);
+    }
+}
