@@ -219,3 +219,12 @@ fn orientation_both_inside_and_after_split_hands() {
         e[0].message
     );
 }
+
+#[test]
+fn obsolete_crossing_movement_is_accepted_with_a_warning() {
+    let parsed = parse(&ham("finger2,extfingeru,palml,movex"));
+    assert!(parsed.is_ok());
+    assert_eq!(parsed.diagnostics.len(), 1);
+    assert_eq!(parsed.diagnostics[0].span, Span::at(3));
+    assert!(parsed.diagnostics[0].message.contains("obsolete"));
+}

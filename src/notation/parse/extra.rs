@@ -5,8 +5,9 @@ use super::cursor::quoted;
 use crate::notation::diagnostic::{Diagnostic, Span};
 use crate::notation::tokens::{Class, OutsideKind, Token};
 
-/// Splits the tokens into those the grammar reads and those it does not, flagging the latter.
-/// Inside alternatives `{ a | b }` only the first alternative is read.
+/// Splits the tokens into those the grammar reads and those it does not, flagging the latter
+/// (and the obsolete crossing movements the grammar still reads). Inside alternatives
+/// `{ a | b }` only the first alternative is read.
 pub(super) fn set_aside(
     tokens: &[Token],
     diagnostics: &mut Vec<Diagnostic>,
@@ -27,6 +28,18 @@ pub(super) fn set_aside(
             Some(Class::Outside(kind)) => kind,
             Some(_) if in_later_alternative => {
                 extra.push(*token);
+                continue;
+            }
+            Some(Class::CrossMove(_)) => {
+                diagnostics.push(Diagnostic::warning(
+                    Span::at(token.index),
+                    format!(
+                        "{} is an obsolete HamNoSys 2 crossing movement, kept in HamNoSys 4 only \
+                         for old transcriptions",
+                        quoted(token)
+                    ),
+                ));
+                grammar.push(*token);
                 continue;
             }
             Some(_) => {
