@@ -33,6 +33,8 @@ enum Command {
     Check(cli::check::CheckArgs),
     /// Convert signs between HNS-SiGML and HamNoSys text.
     Convert(cli::convert::ConvertArgs),
+    /// Import, export, list and search lexicon databases.
+    Lexicon(cli::lexicon::LexiconArgs),
 }
 
 fn main() -> ExitCode {
@@ -41,6 +43,7 @@ fn main() -> ExitCode {
         None => cli::editor::run(args.file),
         Some(Command::Check(check)) => cli::check::run(check),
         Some(Command::Convert(convert)) => cli::convert::run(convert),
+        Some(Command::Lexicon(lexicon)) => cli::lexicon::run(lexicon),
     };
     match outcome {
         Ok(status) => status.into(),

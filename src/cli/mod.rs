@@ -4,6 +4,7 @@ pub mod check;
 pub mod convert;
 pub mod editor;
 pub mod input;
+pub mod lexicon;
 
 use std::process::ExitCode;
 

@@ -109,36 +109,15 @@ impl ImportReport {
 }
 
 impl Lexicon {
-    /// Imports files and folders (a folder: its `.sigml` files, in name order).
+    /// Imports files and folders (a folder: its `.sigml` files, in name order), in one
+    /// transaction. Files that cannot be read are reported; the others are still imported.
     pub fn import_paths(
         &mut self,
         paths: &[PathBuf],
         duplicates: Duplicates,
         progress: &mut dyn FnMut(ImportProgress),
     ) -> Result<ImportReport, LexiconError> {
-        let mut signs = Vec::new();
-        let mut unreadable = Vec::new();
-        for path in expand_folders(paths, &mut unreadable) {
-            match std::fs::read(&path) {
-                Ok(bytes) => match String::from_utf8(bytes) {
-                    Ok(text) => match read_source(&path.display().to_string(), &text) {
-                        Ok(read) => signs.extend(read),
-                        Err(reason) => unreadable.push(UnreadableFile { path, reason }),
-                    },
-                    Err(error) => unreadable.push(UnreadableFile {
-                        path,
-                        reason: format!(
-                            "not UTF-8 text (invalid byte at offset {})",
-                            error.utf8_error().valid_up_to()
-                        ),
-                    }),
-                },
-                Err(error) => unreadable.push(UnreadableFile {
-                    path,
-                    reason: error.to_string(),
-                }),
-            }
-        }
+        let (signs, unreadable) = read_paths(paths);
         let mut report = self.import_signs(signs, duplicates, progress)?;
         report.unreadable = unreadable;
         Ok(report)
@@ -203,6 +182,35 @@ impl Lexicon {
             Ok(Ok(report))
         })
     }
+}
+
+/// Reads the signs of files and folders (a folder: its `.sigml` files, in name order), with
+/// the files that could not be read.
+pub fn read_paths(paths: &[PathBuf]) -> (Vec<IncomingSign>, Vec<UnreadableFile>) {
+    let mut signs = Vec::new();
+    let mut unreadable = Vec::new();
+    for path in expand_folders(paths, &mut unreadable) {
+        match std::fs::read(&path) {
+            Ok(bytes) => match String::from_utf8(bytes) {
+                Ok(text) => match read_source(&path.display().to_string(), &text) {
+                    Ok(read) => signs.extend(read),
+                    Err(reason) => unreadable.push(UnreadableFile { path, reason }),
+                },
+                Err(error) => unreadable.push(UnreadableFile {
+                    path,
+                    reason: format!(
+                        "not UTF-8 text (invalid byte at offset {})",
+                        error.utf8_error().valid_up_to()
+                    ),
+                }),
+            },
+            Err(error) => unreadable.push(UnreadableFile {
+                path,
+                reason: error.to_string(),
+            }),
+        }
+    }
+    (signs, unreadable)
 }
 
 /// Files to read: each path given, with folders replaced by their `.sigml` files.
