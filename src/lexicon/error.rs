@@ -78,6 +78,11 @@ pub enum LexiconError {
         /// What the system said.
         source: std::io::Error,
     },
+    /// The platform gives no data directory (no home directory) for the default lexicon.
+    #[error(
+        "no data directory for the default lexicon (is HOME set?); open a lexicon file instead"
+    )]
+    NoDataDirectory,
     /// Any other database failure.
     #[error("{}: database error: {source}", path.display())]
     Database {

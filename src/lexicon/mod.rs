@@ -5,7 +5,8 @@
 //!
 //! Files: `entry` (the data model), `store` (opening safely, reading), `write` (changes with
 //! revisions), `history`, `autosave`, `query` + `search`, `fold` (case/accent folding),
-//! `schema` (migrations), `rows` (row mapping), `import`, `export`, `error`.
+//! `schema` (migrations), `rows` (row mapping), `import`, `export`, `starter` (first run),
+//! `error`.
 
 mod autosave;
 mod entry;
@@ -18,6 +19,7 @@ mod query;
 mod rows;
 mod schema;
 mod search;
+mod starter;
 mod store;
 mod write;
 
@@ -30,4 +32,5 @@ pub use history::{Action, Revision};
 pub use query::{NotationCriterion, Query, Role};
 pub use schema::LATEST_VERSION;
 pub use search::{EntrySummary, Hit, MatchKind, Page, SearchResults};
+pub use starter::{FirstRun, STARTER_SIGML, default_lexicon_path, open_or_install_starter};
 pub use store::Lexicon;
