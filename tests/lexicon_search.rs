@@ -250,3 +250,28 @@ fn an_empty_query_lists_everything_in_gloss_order() {
     sorted.sort();
     assert_eq!(glosses, sorted);
 }
+
+#[test]
+fn search_syntax_characters_are_plain_text() {
+    let dir = tempfile::tempdir().unwrap();
+    let mut lexicon = Lexicon::open_or_create(dir.path().join("x.sqlite")).unwrap();
+    let quoted = lexicon
+        .create(EntryData::new("SAY \"HI\" (NEAR)", "\u{E001}"))
+        .unwrap();
+    for text in [
+        "\"",
+        "\"hi\"",
+        "(near)",
+        "*",
+        "near(",
+        "{gloss}",
+        "a:b",
+        "' OR 1=1 --",
+        "%",
+        "_",
+    ] {
+        let results = lexicon.search(&Query::text(text), Page::first(10)).unwrap();
+        let expected = fold(&quoted.data.gloss).contains(&fold(text));
+        assert_eq!(results.total, usize::from(expected), "{text:?}");
+    }
+}
