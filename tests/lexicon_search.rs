@@ -275,3 +275,50 @@ fn search_syntax_characters_are_plain_text() {
         assert_eq!(results.total, usize::from(expected), "{text:?}");
     }
 }
+
+#[test]
+fn handshape_and_location_filters_find_gestural_signs() {
+    let dir = tempfile::tempdir().unwrap();
+    let mut lexicon = Lexicon::open_or_create(dir.path().join("ngt.sqlite")).unwrap();
+    let corpus = std::path::PathBuf::from("tests/corpora/ngt-gestural");
+    lexicon
+        .import_paths(&[corpus.clone()], Duplicates::Keep, &mut |_| {})
+        .unwrap();
+    // The oracle reads the raw files: `handshape="flat"` also covers `second_handshape`.
+    let files: Vec<String> = std::fs::read_dir(&corpus)
+        .unwrap()
+        .map(|f| f.unwrap().path())
+        .filter(|p| p.extension().is_some_and(|e| e == "sigml"))
+        .map(|p| std::fs::read_to_string(p).unwrap())
+        .collect();
+    let gloss_of = |text: &str| -> String {
+        let start = text.find("gloss=\"").unwrap() + 7;
+        let end = start + text[start..].find('"').unwrap();
+        text[start..end].replace("&amp;", "&")
+    };
+    for (query, attribute) in [
+        ("handshape:hamflathand", "handshape=\"flat\""),
+        ("location:hamchest", "location=\"chest\""),
+        ("handshape:hamfinger2 location:hamforehead", ""),
+    ] {
+        let mut want: Vec<String> = files
+            .iter()
+            .filter(|text| {
+                if attribute.is_empty() {
+                    text.contains("handshape=\"finger2\"") && text.contains("location=\"forehead\"")
+                } else {
+                    text.contains(attribute)
+                }
+            })
+            .map(|text| gloss_of(text))
+            .collect();
+        want.sort();
+        let mut got: Vec<String> = all_hits(&lexicon, &Query::parse(query).unwrap())
+            .into_iter()
+            .map(|hit| hit.entry.gloss)
+            .collect();
+        got.sort();
+        assert!(!want.is_empty(), "{query}");
+        assert_eq!(got, want, "{query}");
+    }
+}

@@ -4,7 +4,7 @@
 //! export of HamNoSys text and SiGML.
 //!
 //! Files: `entry` (the data model), `store` (opening safely, reading), `write` (changes with
-//! revisions), `history`, `autosave`, `query` + `search`, `fold` (case/accent folding),
+//! revisions), `history`, `autosave`, `query` + `search`, `fold` (case/accent folding), `gestural` (symbols of gestural signs),
 //! `schema` (migrations), `rows` (row mapping), `import`, `export`, `starter` (first run),
 //! `error`.
 
@@ -13,6 +13,7 @@ mod entry;
 mod error;
 mod export;
 mod fold;
+mod gestural;
 mod history;
 pub mod import;
 mod query;

@@ -10,7 +10,9 @@
 //! three or more characters are looked up in an FTS5 trigram index (`entry_text`) holding the
 //! folded gloss, tags, notes and the raw HamNoSys; one- and two-character texts scan the
 //! folded-gloss index (a covering index, so no entry row is read) and the tag index; single
-//! symbols and pairs use the symbol posting table (`entry_symbol`).
+//! symbols and pairs use the symbol posting table (`entry_symbol`), which also holds the
+//! symbols a gestural sign's attributes name, so handshape/location/movement filters find
+//! gestural signs too (a symbol *sequence* needs HamNoSys text).
 
 use super::entry::{EntryId, Status, Timestamp};
 use super::error::LexiconError;

@@ -6,6 +6,7 @@
 use super::entry::{Entry, EntryData, EntryId, Status, Timestamp};
 use super::error::LexiconError;
 use super::fold::fold;
+use super::gestural::gestural_symbols;
 use super::history::Action;
 use super::rows::{self, to_json};
 use super::store::Lexicon;
@@ -353,7 +354,8 @@ fn update_row(
     Ok(true)
 }
 
-/// Adds the entry's rows to the tag, symbol and full-text tables.
+/// Adds the entry's rows to the tag, symbol and full-text tables (symbols: those of the
+/// HamNoSys text, and those a gestural sign's attributes name).
 fn index(tx: &Transaction<'_>, num: i64, data: &EntryData) -> rusqlite::Result<()> {
     let tags: BTreeSet<String> = data.tags.iter().map(|tag| fold(tag)).collect();
     let mut insert_tag =
@@ -361,12 +363,15 @@ fn index(tx: &Transaction<'_>, num: i64, data: &EntryData) -> rusqlite::Result<(
     for tag in &tags {
         insert_tag.execute(params![num, tag])?;
     }
-    let used: BTreeSet<u32> = data
+    let mut used: BTreeSet<u32> = data
         .hamnosys
         .chars()
         .filter(|&c| symbols::is_hamnosys_char(c))
         .map(u32::from)
         .collect();
+    if let Some(xml) = &data.unit_xml {
+        used.extend(gestural_symbols(xml).into_iter().map(u32::from));
+    }
     let mut insert_symbol =
         tx.prepare_cached("INSERT INTO entry_symbol (symbol, entry) VALUES (?1, ?2)")?;
     for symbol in used {
