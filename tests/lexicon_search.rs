@@ -282,7 +282,7 @@ fn handshape_and_location_filters_find_gestural_signs() {
     let mut lexicon = Lexicon::open_or_create(dir.path().join("ngt.sqlite")).unwrap();
     let corpus = std::path::PathBuf::from("tests/corpora/ngt-gestural");
     lexicon
-        .import_paths(&[corpus.clone()], Duplicates::Keep, &mut |_| {})
+        .import_paths(std::slice::from_ref(&corpus), Duplicates::Keep, &mut |_| {})
         .unwrap();
     // The oracle reads the raw files: `handshape="flat"` also covers `second_handshape`.
     let files: Vec<String> = std::fs::read_dir(&corpus)
