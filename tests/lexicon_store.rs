@@ -48,7 +48,13 @@ fn a_second_connection_sees_changes_and_a_stale_edit_is_a_conflict() {
     let mut anna = new_lexicon(dir.path(), "anna");
     let mut ben = Lexicon::open(dir.path().join("signs.sqlite")).unwrap();
     ben.set_author("ben");
+    let seen_by_ben = ben.data_version().unwrap();
     let entry = anna.create(EntryData::new("BOOM", INDEX_UP)).unwrap();
+    assert_ne!(
+        ben.data_version().unwrap(),
+        seen_by_ben,
+        "ben can tell the list changed"
+    );
 
     let mut bens_copy = ben.get(&entry.id).unwrap();
     let mut annas_copy = anna.get(&entry.id).unwrap();

@@ -120,6 +120,15 @@ impl Lexicon {
             .map_err(|error| self.sql_error(error))
     }
 
+    /// A number that changes whenever another connection (another editor, a batch import)
+    /// commits a change to this lexicon: the panel polls it to know when to refresh its list.
+    /// This connection's own changes do not move it (SQLite's `PRAGMA data_version`).
+    pub fn data_version(&self) -> Result<i64, LexiconError> {
+        self.connection
+            .pragma_query_value(None, "data_version", |row| row.get(0))
+            .map_err(|error| self.sql_error(error))
+    }
+
     /// Runs SQLite's full `PRAGMA integrity_check` (slower than the check made on opening):
     /// `Ok` when the file is sound, otherwise [`LexiconError::Corrupt`] with SQLite's report.
     pub fn integrity_check(&self) -> Result<(), LexiconError> {
