@@ -35,6 +35,8 @@ enum Command {
     Convert(cli::convert::ConvertArgs),
     /// Show or re-derive an avatar (measurements, joints, sites, neutral space).
     Avatar(cli::avatar::AvatarArgs),
+    /// Import, export, list and search lexicon databases.
+    Lexicon(cli::lexicon::LexiconArgs),
 }
 
 fn main() -> ExitCode {
@@ -44,6 +46,7 @@ fn main() -> ExitCode {
         Some(Command::Check(check)) => cli::check::run(&check),
         Some(Command::Convert(convert)) => cli::convert::run(&convert),
         Some(Command::Avatar(command)) => cli::avatar::run(command),
+        Some(Command::Lexicon(lexicon)) => cli::lexicon::run(&lexicon),
     };
     match outcome {
         Ok(status) => status.into(),
