@@ -144,14 +144,7 @@ fn gestural_signs_pass_through_hns_and_cannot_become_text() {
 }
 
 #[test]
-fn gestural_output_is_refused_for_now_and_bad_arguments_are_exit_two() {
-    let run = signloom(&["convert", "-", "--to", "gestural", "-o", "-"], "");
-    assert_eq!(run.code, Some(2));
-    assert!(
-        run.stderr.contains("gestural output is not available yet"),
-        "{}",
-        run.stderr
-    );
+fn bad_arguments_are_exit_two() {
     assert_eq!(
         signloom(&["convert", "-", "--to", "pdf", "-o", "-"], "").code,
         Some(2)

@@ -2,14 +2,16 @@
 //!
 //! `--to hns` writes one canonical SiGML document: `hns_sign`s rewritten canonically, every
 //! other unit (gestural signs, settings, unknown elements) exactly as read. `--to text` writes
-//! one `gloss<TAB>hamnosys` line per sign. Diagnostics go to standard error in `check`'s text
+//! one `gloss<TAB>hamnosys` line per sign. `--to gestural` writes one SiGML document in which
+//! every `hns_sign` whose HamNoSys parses is lowered to a `hamgestural_sign` and every gestural
+//! sign is rewritten canonically; a sign that cannot be converted stays as it was, with an error. Diagnostics go to standard error in `check`'s text
 //! form; the output is written even when some signs have errors (exit status 1), and whatever
 //! the chosen form cannot hold is said there, never dropped silently.
 
 use super::Status;
 use super::check::text_line;
 use super::input;
-use anyhow::bail;
+use signloom::sigml::gestural::{self, from_hns};
 use signloom::sigml::{self, SigmlDocument, SignBody};
 
 /// What `convert` can write.
@@ -17,7 +19,7 @@ use signloom::sigml::{self, SigmlDocument, SignBody};
 pub enum Target {
     /// HNS-SiGML (`hns_sign` elements).
     Hns,
-    /// Gestural SiGML (`hamgestural_sign`); not available yet.
+    /// Gestural SiGML (`hamgestural_sign`).
     Gestural,
     /// One `gloss<TAB>hamnosys` line per sign.
     Text,
@@ -39,9 +41,6 @@ pub struct ConvertArgs {
 
 /// Runs `convert`.
 pub fn run(args: &ConvertArgs) -> anyhow::Result<Status> {
-    if args.to == Target::Gestural {
-        bail!("gestural output is not available yet");
-    }
     let input = input::read_input(&args.input)?;
     let document = match input.document {
         Ok(document) => document,
@@ -60,8 +59,12 @@ pub fn run(args: &ConvertArgs) -> anyhow::Result<Status> {
             had_errors |= text.lost_signs;
             text.lines
         }
-        // Gestural output was refused above, before reading the input.
-        Target::Hns | Target::Gestural => sigml::write(&document),
+        Target::Hns => sigml::write(&document),
+        Target::Gestural => {
+            let (gestural, lost_signs) = to_gestural(&input.name, document);
+            had_errors |= lost_signs;
+            sigml::write(&gestural)
+        }
     };
     input::write_output(&args.output, &output)?;
     Ok(if had_errors {
@@ -143,4 +146,44 @@ fn to_text(file: &str, document: &SigmlDocument) -> TextForm {
         remarks,
         lost_signs,
     }
+}
+
+/// The document with every convertible sign in gestural form; true if a sign could not be
+/// converted (it is kept as it was, and the reason is on standard error).
+fn to_gestural(file: &str, mut document: SigmlDocument) -> (SigmlDocument, bool) {
+    let mut lost_signs = false;
+    for (index, item) in document.items.iter_mut().enumerate() {
+        let sigml::Item::Sign(sign) = item else {
+            continue;
+        };
+        let converted = match &sign.body {
+            SignBody::Hns(hns) => match from_hns(hns, sign.position) {
+                Ok((spec, remarks)) => {
+                    for remark in &remarks {
+                        eprintln!("{}", text_line(file, index, sign, remark));
+                    }
+                    Some(gestural::write_sign(&spec))
+                }
+                Err(why) => {
+                    lost_signs = true;
+                    eprintln!(
+                        "{file}:{}: error: sign {index} \"{}\" is kept as hns_sign: {why}",
+                        sign.position,
+                        sign.gloss()
+                    );
+                    None
+                }
+            },
+            SignBody::Gestural(element) => {
+                let (spec, found) = gestural::read_sign(element);
+                // A sign with errors is kept verbatim: rewriting would drop what was not understood.
+                (!found.iter().any(|d| d.is_error())).then(|| gestural::write_sign(&spec))
+            }
+            SignBody::Other(_) => None,
+        };
+        if let Some(element) = converted {
+            sign.body = SignBody::Gestural(element);
+        }
+    }
+    (document, lost_signs)
 }

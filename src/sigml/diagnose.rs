@@ -24,8 +24,8 @@ impl Diagnosed {
     }
 }
 
-/// Diagnoses one sign. Gestural signs and other units are not HamNoSys, so only what reading
-/// found applies to them.
+/// Diagnoses one sign. Gestural signs are checked by the gestural reader; other units are not
+/// HamNoSys, so only what reading found applies to them.
 pub fn diagnose(sign: &Sign) -> Diagnosed {
     let mut diagnostics = sign.diagnostics.clone();
     let hamnosys = match &sign.body {
@@ -44,7 +44,16 @@ pub fn diagnose(sign: &Sign) -> Diagnosed {
             );
             text
         }
-        SignBody::Gestural(_) | SignBody::Other(_) => String::new(),
+        SignBody::Gestural(element) => {
+            let (_, found) = super::gestural::read_sign(element);
+            diagnostics.extend(
+                found
+                    .iter()
+                    .map(super::gestural::GesturalDiagnostic::to_sigml),
+            );
+            String::new()
+        }
+        SignBody::Other(_) => String::new(),
     };
     // Stable: diagnostics at the same place keep reading-then-parsing order.
     diagnostics.sort_by_key(|d| d.position);

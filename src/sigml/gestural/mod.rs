@@ -10,6 +10,7 @@
 
 mod attributes;
 mod diagnostic;
+mod from_hns;
 mod read_motion;
 mod read_nonmanual;
 mod read_posture;
@@ -19,5 +20,6 @@ mod write_posture;
 mod write_sign;
 
 pub use diagnostic::{GesturalDiagnostic, IssueKind};
+pub use from_hns::{NotConvertible, from_hns};
 pub use read_sign::{GesturalSegment, read_segment, read_sign};
 pub use write_sign::{write_document, write_segment, write_sign};
