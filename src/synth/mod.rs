@@ -8,6 +8,7 @@
 
 pub mod arm;
 pub mod controller;
+pub mod handshape;
 pub mod rotation;
 pub mod side;
 pub mod time_course;

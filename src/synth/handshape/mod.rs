@@ -1,0 +1,16 @@
+//! Handshapes as joint angles (Kennaway 2001; issue 5 "Static postures").
+//!
+//! A HamNoSys handshape is a base form × thumb position × bending × selected fingers. Each
+//! is a row in a small table of per-joint angles ([`tables`]); the pose is assembled from
+//! those rows ([`solve`]) and, for pinches and cee shapes, the thumb is solved against the
+//! actual hand [`geometry`] so its tip meets (or faces, at the notated gap) the finger tip.
+//! [`spec`] holds the notation side (gestural SiGML names and codes).
+
+pub mod geometry;
+pub mod solve;
+pub mod spec;
+pub mod tables;
+
+pub use geometry::{DIGIT_JOINTS, FingerGeometry, HandGeometry, HandGeometryError, ThumbGeometry};
+pub use solve::{FingerAngles, HandPose, ThumbAngles, solve_handshape};
+pub use spec::{BaseForm, BendCode, CeeOpening, HandshapeError, HandshapeSpec, ThumbPosition};

@@ -1,0 +1,389 @@
+//! Assemble a handshape's joint angles from the tables, and solve the thumb of pinch and
+//! cee shapes against the hand's geometry.
+
+use glam::{Mat3, Quat, Vec3};
+
+use super::geometry::{HandGeometry, finger_positions, thumb_positions};
+use super::spec::{BaseForm, BendCode, CeeOpening, HandshapeError, HandshapeSpec, ThumbPosition};
+use super::tables::{
+    BUNCHED_SPREAD_DEG, CEE_CURL_DEG, CEE_GAP, CLOSED_CMC_DEG, CLOSED_FINGER_DEG, FULL_FLEXION_DEG,
+    PINCH_CURL_DEG, SPREAD_DEG, THUMB_FULL_BEND_DEG, THUMB_RANGE_DEG, default_splay, default_thumb,
+    opposing_fingers, selected_fingers, thumb_angles_deg,
+};
+use crate::synth::Side;
+
+/// A contact is solved when thumb tip and target differ by less than this (m): 0.05 mm,
+/// twenty times inside the 1 mm the tests demand.
+const CONTACT_TOLERANCE: f32 = 5e-5;
+/// Iteration cap of the contact solver; it converges in < 20 on human hand proportions.
+const CONTACT_ITERATIONS: usize = 100;
+/// Damping of the least-squares step (m): keeps steps small near singular thumb poses.
+const CONTACT_DAMPING: f32 = 1e-3;
+/// Pull toward the preferred thumb pose in the redundant directions, per iteration.
+const PREFERENCE_GAIN: f32 = 0.1;
+/// Range of the finger-curl scale the contact solver may use.
+const CURL_SCALE_RANGE: [f32; 2] = [0.2, 2.0];
+/// Finite-difference step for the solver's Jacobian (radians): 1e-3 keeps f32 rounding
+/// (1e-7 m on a 0.1 m lever) well below the 1e-4 m-per-radian signal.
+const JACOBIAN_STEP: f32 = 1e-3;
+/// Distance (m) from the finger joint centres to the centre of a thumb lying across them:
+/// a finger's half-thickness (≈ 9 mm) plus the thumb's (≈ 10 mm), my estimate for an adult
+/// hand of 0.19 m.
+const THUMB_ACROSS_CLEARANCE: f32 = 0.019;
+/// Direction from the finger tip to the thumb tip across a cee's opening, in the right-hand
+/// frame: proximal (toward the wrist) and a little palmar and radial, as in the cee glyph.
+const CEE_OPENING_DIRECTION: Vec3 = Vec3::new(0.3, 0.9, 0.3);
+
+/// Angles of one finger (radians; flexion + toward the palm, spread + toward the thumb).
+#[derive(Debug, Clone, Copy, PartialEq, Default)]
+pub struct FingerAngles {
+    /// Carpometacarpal flexion (palm cupping).
+    pub cmc: f32,
+    /// MCP flexion.
+    pub mcp: f32,
+    /// MCP abduction toward the thumb.
+    pub spread: f32,
+    /// PIP flexion.
+    pub pip: f32,
+    /// DIP flexion.
+    pub dip: f32,
+}
+
+/// Angles of the thumb (radians).
+#[derive(Debug, Clone, Copy, PartialEq, Default)]
+pub struct ThumbAngles {
+    /// CMC palmar abduction: the thumb leaves the plane of the palm.
+    pub abduction: f32,
+    /// CMC sweep toward the little finger (flexion/adduction in the palm plane).
+    pub sweep: f32,
+    /// MCP flexion.
+    pub mcp: f32,
+    /// IP flexion.
+    pub ip: f32,
+}
+
+impl ThumbAngles {
+    fn from_array(v: [f32; 4]) -> Self {
+        ThumbAngles {
+            abduction: v[0],
+            sweep: v[1],
+            mcp: v[2],
+            ip: v[3],
+        }
+    }
+
+    fn to_array(self) -> [f32; 4] {
+        [self.abduction, self.sweep, self.mcp, self.ip]
+    }
+
+    /// Local joint rotations `[cmc, mcp, ip]`, right-hand frame.
+    fn local_rotations(&self) -> [Quat; 3] {
+        [
+            Quat::from_rotation_x(self.sweep) * Quat::from_rotation_y(self.abduction),
+            Quat::from_rotation_y(self.mcp),
+            Quat::from_rotation_y(self.ip),
+        ]
+    }
+}
+
+impl FingerAngles {
+    /// Local joint rotations `[cmc, mcp, pip, dip]`, right-hand frame: flexion about +Z
+    /// (takes −Y distal toward +X palmar), spread about −X (toward +Z radial).
+    fn local_rotations(&self) -> [Quat; 4] {
+        [
+            Quat::from_rotation_z(self.cmc),
+            Quat::from_rotation_x(-self.spread) * Quat::from_rotation_z(self.mcp),
+            Quat::from_rotation_z(self.pip),
+            Quat::from_rotation_z(self.dip),
+        ]
+    }
+}
+
+/// A posed hand.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct HandPose {
+    /// The thumb.
+    pub thumb: ThumbAngles,
+    /// Index, middle, ring, little.
+    pub fingers: [FingerAngles; 4],
+    /// For pinch and cee shapes: how far the thumb tip ended from where it should be (m).
+    pub contact_residual: Option<f32>,
+}
+
+impl HandPose {
+    /// Local rotations of the 19 hand joints, in [`DIGIT_JOINTS`] order, for a hand on `side`.
+    ///
+    /// [`DIGIT_JOINTS`]: super::DIGIT_JOINTS
+    pub fn joint_rotations(&self, side: Side) -> [Quat; 19] {
+        let mut out = [Quat::IDENTITY; 19];
+        out[..3].copy_from_slice(&self.thumb.local_rotations());
+        for (i, f) in self.fingers.iter().enumerate() {
+            out[3 + 4 * i..7 + 4 * i].copy_from_slice(&f.local_rotations());
+        }
+        out.map(|q| side.rotation_from_right(q))
+    }
+
+    /// Fingertip positions (thumb, index … little) relative to the wrist, in the rest frame
+    /// of a hand on `side`.
+    pub fn tips(&self, geometry: &HandGeometry, side: Side) -> [Vec3; 5] {
+        let thumb = thumb_positions(&geometry.thumb, &self.thumb.local_rotations())[2];
+        let mut tips = [side.from_right(thumb); 5];
+        for (i, f) in self.fingers.iter().enumerate() {
+            tips[i + 1] =
+                side.from_right(finger_positions(&geometry.fingers[i], &f.local_rotations())[3]);
+        }
+        tips
+    }
+}
+
+fn deg(v: f32) -> f32 {
+    v.to_radians()
+}
+
+fn bend_angles(code: BendCode) -> [f32; 3] {
+    let d = [code.base, code.middle, code.end];
+    std::array::from_fn(|k| deg(FULL_FLEXION_DEG[k] * f32::from(d[k]) / 4.0))
+}
+
+fn check_code(code: Option<BendCode>) -> Result<(), HandshapeError> {
+    if let Some(c) = code {
+        for d in [c.base, c.middle, c.end] {
+            if d > 4 {
+                return Err(HandshapeError::BadDigit(d));
+            }
+        }
+    }
+    Ok(())
+}
+
+/// Pose a hand for `spec` on a hand of `geometry`.
+pub fn solve_handshape(
+    spec: &HandshapeSpec,
+    geometry: &HandGeometry,
+) -> Result<HandPose, HandshapeError> {
+    geometry.validate()?;
+    check_code(spec.bend)?;
+    for b in spec.digit_bends {
+        check_code(b)?;
+    }
+    let thumb_code = spec.thumb.unwrap_or_else(|| default_thumb(spec.base));
+    for d in [thumb_code.away, thumb_code.across] {
+        if d > 4 {
+            return Err(HandshapeError::BadDigit(d));
+        }
+    }
+    let splay = spec.splay.unwrap_or_else(|| default_splay(spec.base));
+    if splay > 2 {
+        return Err(HandshapeError::BadSplay(splay));
+    }
+    let selected = spec.selected.unwrap_or_else(|| selected_fingers(spec.base));
+    let opposing = opposing_fingers(spec.base);
+    let mut fingers = [FingerAngles::default(); 4];
+    for i in 0..4 {
+        let f = &mut fingers[i];
+        if selected[i] && opposing.is_none_or(|o| !o[i]) {
+            let code = spec.digit_bends[i + 1]
+                .or(spec.bend)
+                .unwrap_or(BendCode::STRAIGHT);
+            [f.mcp, f.pip, f.dip] = bend_angles(code);
+            f.spread = deg(SPREAD_DEG[i] * f32::from(splay));
+        } else if opposing.is_none_or(|o| !o[i]) {
+            [f.mcp, f.pip, f.dip] = CLOSED_FINGER_DEG.map(deg);
+            f.cmc = deg(CLOSED_CMC_DEG[i]);
+        }
+    }
+    let mut thumb = ThumbAngles::from_array(thumb_angles_deg(thumb_code).map(deg));
+    if let Some(code) = spec.digit_bends[0] {
+        let d = [code.base, code.middle, code.end];
+        let extra: [f32; 3] =
+            std::array::from_fn(|k| deg(THUMB_FULL_BEND_DEG[k] * f32::from(d[k]) / 4.0));
+        thumb.sweep += extra[0];
+        thumb.mcp += extra[1];
+        thumb.ip += extra[2];
+    }
+    let mut contact_residual = None;
+    if opposing.is_none() && thumb_code == ThumbPosition::ACROSS && spec.digit_bends[0].is_none() {
+        let target = thumb_across_target(geometry, &fingers, &selected);
+        let problem = ContactProblem {
+            geometry,
+            fingers: [false; 4],
+            curl: [0.0; 3],
+            spread: [0.0; 4],
+            gap: 0.0,
+            fixed_target: Some(target),
+        };
+        thumb = problem.solve(thumb).0;
+    }
+    if let Some(opposing) = opposing {
+        let is_cee = matches!(
+            spec.base,
+            BaseForm::Cee12 | BaseForm::CeeAll | BaseForm::Cee12Open
+        );
+        let all = opposing.iter().all(|o| *o);
+        let (curl, gap) = if is_cee {
+            let gap = match spec.cee_opening {
+                CeeOpening::Tight => CEE_GAP[0],
+                CeeOpening::Normal => CEE_GAP[1],
+                CeeOpening::Slack => CEE_GAP[2],
+            };
+            (CEE_CURL_DEG, gap)
+        } else {
+            (PINCH_CURL_DEG, 0.0)
+        };
+        // With all fingers bunched the thumb meets the index and middle tips, which lead;
+        // ring and little gather behind them (as in the pinchall/ceeall glyphs).
+        let meets = if all {
+            [true, true, false, false]
+        } else {
+            opposing
+        };
+        let contact = ContactProblem {
+            geometry,
+            fingers: meets,
+            curl: curl.map(deg),
+            spread: if all {
+                BUNCHED_SPREAD_DEG.map(deg)
+            } else {
+                [0.0; 4]
+            },
+            gap,
+            fixed_target: None,
+        };
+        let preferred = ThumbAngles::from_array(thumb_angles_deg(ThumbPosition::OPPOSED).map(deg));
+        let (solved_thumb, scale, residual) = contact.solve(preferred);
+        thumb = solved_thumb;
+        for (i, finger) in fingers.iter_mut().enumerate() {
+            if opposing[i] {
+                *finger = contact.finger(i, scale);
+            }
+        }
+        contact_residual = Some(residual);
+    }
+    Ok(HandPose {
+        thumb,
+        fingers,
+        contact_residual,
+    })
+}
+
+/// Where the tip of a thumb laid across the hand rests: in front of the middle phalanges of
+/// the first two closed fingers (fist, finger2, …) or, with every finger extended, in front
+/// of the palm's centre; [`THUMB_ACROSS_CLEARANCE`] out from the joint centres.
+fn thumb_across_target(
+    geometry: &HandGeometry,
+    fingers: &[FingerAngles; 4],
+    selected: &[bool; 4],
+) -> Vec3 {
+    let closed: Vec<usize> = (0..4).filter(|i| !selected[*i]).take(2).collect();
+    let palmar = Vec3::X * THUMB_ACROSS_CLEARANCE;
+    if closed.is_empty() {
+        let g = &geometry.fingers;
+        let palm = (g[1].mcp + g[2].mcp + g[1].cmc + g[2].cmc) * 0.25;
+        return palm + palmar;
+    }
+    let mut sum = Vec3::ZERO;
+    for &i in &closed {
+        let p = finger_positions(&geometry.fingers[i], &fingers[i].local_rotations());
+        sum += (p[1] + p[2]) * 0.5;
+    }
+    sum / closed.len() as f32 + palmar
+}
+
+/// The thumb tip must meet the mean tip of the fingers it meets (plus a gap for cee shapes),
+/// while the opposing fingers curl by a common scale.
+struct ContactProblem<'a> {
+    geometry: &'a HandGeometry,
+    /// The fingers whose mean tip the thumb meets.
+    fingers: [bool; 4],
+    curl: [f32; 3],
+    spread: [f32; 4],
+    gap: f32,
+    /// A fixed point for the thumb tip instead of finger tips (thumb across).
+    fixed_target: Option<Vec3>,
+}
+
+impl ContactProblem<'_> {
+    fn finger(&self, i: usize, scale: f32) -> FingerAngles {
+        FingerAngles {
+            cmc: 0.0,
+            mcp: self.curl[0] * scale,
+            spread: self.spread[i],
+            pip: self.curl[1] * scale,
+            dip: self.curl[2] * scale,
+        }
+    }
+
+    fn target(&self, scale: f32) -> Vec3 {
+        if let Some(point) = self.fixed_target {
+            return point;
+        }
+        let mut sum = Vec3::ZERO;
+        let mut n = 0.0;
+        for i in 0..4 {
+            if self.fingers[i] {
+                let f = self.finger(i, scale);
+                sum += finger_positions(&self.geometry.fingers[i], &f.local_rotations())[3];
+                n += 1.0;
+            }
+        }
+        sum / n + CEE_OPENING_DIRECTION.normalize() * self.gap
+    }
+
+    fn residual(&self, x: &[f32; 5]) -> Vec3 {
+        let thumb = ThumbAngles::from_array([x[0], x[1], x[2], x[3]]);
+        thumb_positions(&self.geometry.thumb, &thumb.local_rotations())[2] - self.target(x[4])
+    }
+
+    fn clamp(x: &mut [f32; 5]) {
+        for k in 0..4 {
+            x[k] = x[k].clamp(deg(THUMB_RANGE_DEG[k][0]), deg(THUMB_RANGE_DEG[k][1]));
+        }
+        x[4] = x[4].clamp(CURL_SCALE_RANGE[0], CURL_SCALE_RANGE[1]);
+    }
+
+    /// Damped least squares on the 3-D tip error with 5 unknowns (4 thumb angles + curl
+    /// scale); the two redundant directions are pulled toward the preferred pose.
+    fn solve(&self, preferred: ThumbAngles) -> (ThumbAngles, f32, f32) {
+        let p = preferred.to_array();
+        let pref = [p[0], p[1], p[2], p[3], 1.0];
+        let mut x = pref;
+        let mut r = self.residual(&x);
+        for _ in 0..CONTACT_ITERATIONS {
+            if r.length() < CONTACT_TOLERANCE {
+                break;
+            }
+            let mut jac = [Vec3::ZERO; 5];
+            for k in 0..5 {
+                let mut xp = x;
+                xp[k] += JACOBIAN_STEP;
+                let mut xm = x;
+                xm[k] -= JACOBIAN_STEP;
+                jac[k] = (self.residual(&xp) - self.residual(&xm)) / (2.0 * JACOBIAN_STEP);
+            }
+            // J Jᵀ + λ² I (3×3).
+            let mut jjt = Mat3::from_diagonal(Vec3::splat(CONTACT_DAMPING * CONTACT_DAMPING));
+            for c in &jac {
+                jjt += Mat3::from_cols(*c * c.x, *c * c.y, *c * c.z);
+            }
+            let y = jjt.inverse() * (-r);
+            let step: [f32; 5] = std::array::from_fn(|k| jac[k].dot(y));
+            // Null-space pull: (I − J⁺J)(pref − x).
+            let pull: [f32; 5] = std::array::from_fn(|k| pref[k] - x[k]);
+            let jp = jac
+                .iter()
+                .zip(pull.iter())
+                .fold(Vec3::ZERO, |acc, (c, v)| acc + *c * *v);
+            let yp = jjt.inverse() * jp;
+            for k in 0..5 {
+                x[k] += step[k] + PREFERENCE_GAIN * (pull[k] - jac[k].dot(yp));
+            }
+            Self::clamp(&mut x);
+            r = self.residual(&x);
+        }
+        (
+            ThumbAngles::from_array([x[0], x[1], x[2], x[3]]),
+            x[4],
+            r.length(),
+        )
+    }
+}

@@ -1,0 +1,108 @@
+//! The per-joint angle tables the handshapes are built from (degrees in the tables, radians
+//! out). Ranges are the §3.4 anatomical limits; shape rows are my settings, each chosen to
+//! look like the HamNoSys glyph and checked against the geometry by the tests.
+
+use super::spec::{BaseForm, ThumbPosition};
+
+/// Full flexion per bending-code step 4, MCP / PIP / DIP: AAOS 90 / 100 / 90, with the DIP
+/// at Eaton's 80 so that code 4 at both IP joints keeps DIP ≈ ⅔·PIP·(1.2) (Rijpkema & Girard
+/// 1991 coupling, loosely).
+pub const FULL_FLEXION_DEG: [f32; 3] = [90.0, 100.0, 80.0];
+
+/// A closed (unselected) finger: fist flexion MCP / PIP / DIP. MCP and PIP at their code-4
+/// values; DIP ≈ ⅔ of PIP (Rijpkema & Girard 1991).
+pub const CLOSED_FINGER_DEG: [f32; 3] = [90.0, 100.0, 67.0];
+
+/// Carpometacarpal cupping of a closed ring and little finger: the palm cups in a fist (§3.4
+/// "a fist needs…"; CMC 4/5 let the palm cup). Index and middle CMCs barely move.
+pub const CLOSED_CMC_DEG: [f32; 4] = [0.0, 0.0, 5.0, 10.0];
+
+/// Spread (MCP abduction, + toward the thumb) per finger at splay 1: index out, middle
+/// central, ring and little away. Within the 20–30° per-finger abduction of §3.4.
+pub const SPREAD_DEG: [f32; 4] = [10.0, 0.0, -8.0, -16.0];
+
+/// Finger curl of a pinch (× a solved scale): MCP / PIP / DIP at scale 1.
+pub const PINCH_CURL_DEG: [f32; 3] = [45.0, 45.0, 30.0];
+
+/// Finger curl of a cee (× a solved scale): rounder and more open than a pinch.
+pub const CEE_CURL_DEG: [f32; 3] = [30.0, 40.0, 25.0];
+
+/// Spread of the bunched fingers of `pinchall` / `ceeall` (toward the middle finger).
+pub const BUNCHED_SPREAD_DEG: [f32; 4] = [-4.0, 0.0, 10.0, 22.0];
+
+/// Gap between thumb tip and finger tip of a cee (m): normal 45 mm, tight 25 mm, slack 70
+/// mm; my estimates of the glyph's proportions for a hand of 0.19 m.
+pub const CEE_GAP: [f32; 3] = [0.025, 0.045, 0.070];
+
+/// Thumb joint angles `[palmar abduction, sweep toward the little finger, MCP, IP]` at the
+/// four corners of the thumb-position code (away, across): (0,0) alongside the index,
+/// (4,0) out to the side, (0,4) across the palm, (4,4) opposed. Codes in between are
+/// bilinear. The rest pose of the H-Anim hand is "out". A thumb exactly "across" is then
+/// solved onto the fingers or palm (see `solve`), starting from its table row.
+pub const THUMB_CORNERS_DEG: [[f32; 4]; 4] = [
+    [5.0, 40.0, 0.0, 0.0],    // (0,0) alongside
+    [10.0, -10.0, 0.0, 0.0],  // (4,0) out
+    [30.0, 95.0, 25.0, 15.0], // (0,4) across
+    [70.0, 50.0, 15.0, 10.0], // (4,4) opposed
+];
+
+/// Thumb range `[min, max]` per thumb angle: CMC palmar abduction ≤ 70–80° (AAOS / Eaton),
+/// sweep across the palm (CMC flexion + adduction, my bound), MCP 0–55° with 10°
+/// hyperextension, IP 0–80° with 15° hyperextension (Eaton).
+pub const THUMB_RANGE_DEG: [[f32; 2]; 4] =
+    [[-10.0, 80.0], [-20.0, 120.0], [-10.0, 55.0], [-15.0, 80.0]];
+
+/// Extra thumb flexion at bending code 4 for `bend1`, applied to sweep / MCP / IP.
+pub const THUMB_FULL_BEND_DEG: [f32; 3] = [40.0, 55.0, 80.0];
+
+/// Whether fingers 2–5 are extended in a base form (the "selected" fingers).
+pub fn selected_fingers(base: BaseForm) -> [bool; 4] {
+    match base {
+        BaseForm::Fist | BaseForm::Pinch12 | BaseForm::Cee12 => [false; 4],
+        BaseForm::Flat | BaseForm::Finger2345 => [true; 4],
+        BaseForm::Finger2 => [true, false, false, false],
+        BaseForm::Finger23 | BaseForm::Finger23Spread => [true, true, false, false],
+        BaseForm::Pinch12Open | BaseForm::Cee12Open => [false, true, true, true],
+        BaseForm::PinchAll | BaseForm::CeeAll => [false; 4],
+    }
+}
+
+/// The splay a base form has unless notated.
+pub fn default_splay(base: BaseForm) -> u8 {
+    match base {
+        BaseForm::Finger23Spread | BaseForm::Finger2345 => 1,
+        _ => 0,
+    }
+}
+
+/// The thumb position a base form has unless notated (pinch/cee thumbs are solved instead).
+pub fn default_thumb(base: BaseForm) -> ThumbPosition {
+    match base {
+        BaseForm::Flat => ThumbPosition::ALONGSIDE,
+        BaseForm::Finger2345 => ThumbPosition { away: 0, across: 4 },
+        _ => ThumbPosition::ACROSS,
+    }
+}
+
+/// Which fingers curl to meet the thumb in a pinch or cee, if the base form is one.
+pub fn opposing_fingers(base: BaseForm) -> Option<[bool; 4]> {
+    match base {
+        BaseForm::Pinch12 | BaseForm::Pinch12Open | BaseForm::Cee12 | BaseForm::Cee12Open => {
+            Some([true, false, false, false])
+        }
+        BaseForm::PinchAll | BaseForm::CeeAll => Some([true; 4]),
+        _ => None,
+    }
+}
+
+/// Thumb angles (degrees) for a thumb-position code, bilinear between the corners.
+pub fn thumb_angles_deg(position: ThumbPosition) -> [f32; 4] {
+    let a = f32::from(position.away.min(4)) / 4.0;
+    let c = f32::from(position.across.min(4)) / 4.0;
+    let [alongside, out, across, opposed] = THUMB_CORNERS_DEG;
+    std::array::from_fn(|k| {
+        let not_across = alongside[k] + (out[k] - alongside[k]) * a;
+        let full_across = across[k] + (opposed[k] - across[k]) * a;
+        not_across + (full_across - not_across) * c
+    })
+}

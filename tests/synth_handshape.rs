@@ -1,0 +1,244 @@
+//! Handshapes on real hand geometry: contacts are made, shapes look like their glyphs.
+#![allow(clippy::needless_range_loop)] // finger i of the tips array is finger i-1 of the geometry
+
+use glam::Vec3;
+use signloom::synth::Side;
+use signloom::synth::handshape::{
+    BaseForm, BendCode, CeeOpening, HandGeometry, HandPose, HandshapeSpec, ThumbPosition,
+    solve_handshape,
+};
+
+fn pose(spec: HandshapeSpec, g: &HandGeometry) -> HandPose {
+    solve_handshape(&spec, g).expect("valid handshape")
+}
+
+/// A smaller hand with a relatively long thumb: the contact must follow the geometry.
+fn other_hand() -> HandGeometry {
+    let mut g = HandGeometry::hanim_default();
+    let s = 0.85;
+    g.thumb.cmc *= s;
+    g.thumb.mcp *= s;
+    g.thumb.ip = g.thumb.mcp + (g.thumb.ip * s - g.thumb.mcp) * 1.15;
+    g.thumb.tip = g.thumb.ip + (g.thumb.tip * s - g.thumb.ip) * 1.15;
+    for f in &mut g.fingers {
+        f.cmc *= s;
+        f.mcp *= s;
+        f.pip *= s;
+        f.dip *= s;
+        f.tip *= s;
+    }
+    g
+}
+
+#[test]
+fn pinches_bring_thumb_tip_to_finger_tip_within_a_millimetre() {
+    for g in [HandGeometry::hanim_default(), other_hand()] {
+        for base in [BaseForm::Pinch12, BaseForm::Pinch12Open] {
+            let p = pose(HandshapeSpec::base(base), &g);
+            let tips = p.tips(&g, Side::Right);
+            let d = tips[0].distance(tips[1]);
+            assert!(d < 1e-3, "{base:?}: thumb–index {:.2} mm", d * 1e3);
+            assert!(p.contact_residual.unwrap() < 1e-3);
+        }
+        let p = pose(HandshapeSpec::base(BaseForm::PinchAll), &g);
+        let tips = p.tips(&g, Side::Left);
+        let bunch = (tips[1] + tips[2]) * 0.5;
+        assert!(
+            tips[0].distance(bunch) < 1e-3,
+            "pinchall residual {:?}, {:?}",
+            p.contact_residual,
+            p
+        );
+        // Index and middle touch the thumb; ring and little gather behind them (the little
+        // finger, shortest, within 65 mm; closed it would be > 100 mm away).
+        assert!(tips[1].distance(tips[0]) < 0.015 && tips[2].distance(tips[0]) < 0.015);
+        for t in &tips[3..] {
+            assert!(
+                t.distance(tips[0]) < 0.065,
+                "pinchall tip {:.1} mm away",
+                t.distance(tips[0]) * 1e3
+            );
+        }
+    }
+}
+
+#[test]
+fn cee_shapes_open_by_the_notated_gap() {
+    let g = HandGeometry::hanim_default();
+    let mut gaps = Vec::new();
+    for opening in [CeeOpening::Tight, CeeOpening::Normal, CeeOpening::Slack] {
+        let mut spec = HandshapeSpec::base(BaseForm::Cee12);
+        spec.cee_opening = opening;
+        let tips = pose(spec, &g).tips(&g, Side::Right);
+        gaps.push(tips[0].distance(tips[1]));
+    }
+    assert!(
+        (gaps[0] - 0.025).abs() < 1e-3
+            && (gaps[1] - 0.045).abs() < 1e-3
+            && (gaps[2] - 0.070).abs() < 1e-3,
+        "{gaps:?}"
+    );
+    // The index of a cee is curved, not straight: its tip is palmar of its knuckle.
+    let p = pose(HandshapeSpec::base(BaseForm::CeeAll), &g);
+    assert!(p.fingers.iter().all(|f| f.mcp > 0.1 && f.pip > 0.1));
+}
+
+#[test]
+fn extended_and_closed_fingers_are_where_the_glyph_puts_them() {
+    let g = HandGeometry::hanim_default();
+    let flat = pose(HandshapeSpec::base(BaseForm::Flat), &g).tips(&g, Side::Right);
+    for i in 1..5 {
+        assert!(
+            flat[i].distance(g.fingers[i - 1].tip) < 1e-4,
+            "flat finger {} is not straight",
+            i + 1
+        );
+    }
+    let fist = pose(HandshapeSpec::base(BaseForm::Fist), &g).tips(&g, Side::Right);
+    for i in 1..5 {
+        // Closed: the tip comes back to within the palm's length of the wrist, on the palm side.
+        assert!(
+            fist[i].length() < 0.10 && fist[i].x > 0.01,
+            "fist finger {}: {:?}",
+            i + 1,
+            fist[i]
+        );
+    }
+    // The fist's thumb lies across the closed fingers, in front of them but touching.
+    let thumb_gap = (fist[0] - (fist[1] + fist[2]) * 0.5).x;
+    // (The closed fingers' middle phalanges lie ≈ 50 mm in front of the knuckles.)
+    assert!(
+        fist[0].x > 0.04 && fist[0].x < 0.09,
+        "fist thumb at {:?}",
+        fist[0]
+    );
+    assert!(
+        thumb_gap > -0.03,
+        "fist thumb sinks into the fingers: {thumb_gap}"
+    );
+    let two = pose(HandshapeSpec::base(BaseForm::Finger2), &g).tips(&g, Side::Right);
+    assert!(two[1].length() > 0.17 && two[2].length() < 0.10);
+    let v = pose(HandshapeSpec::base(BaseForm::Finger23Spread), &g).tips(&g, Side::Right);
+    let together = pose(HandshapeSpec::base(BaseForm::Finger23), &g).tips(&g, Side::Right);
+    assert!(v[1].distance(v[2]) > together[1].distance(together[2]) + 0.015);
+}
+
+#[test]
+fn bending_codes_bend_the_joints_they_name() {
+    let g = HandGeometry::hanim_default();
+    let with = |code: &str| {
+        let mut s = HandshapeSpec::base(BaseForm::Flat);
+        s.bend = Some(BendCode::parse(code).unwrap());
+        pose(s, &g)
+    };
+    // bent = 400: only the knuckle, fully — the finger points out of the palm.
+    let bent = with("bent");
+    let f = &bent.fingers[0];
+    assert!((f.mcp.to_degrees() - 90.0).abs() < 1e-3 && f.pip == 0.0 && f.dip == 0.0);
+    let tips = bent.tips(&g, Side::Right);
+    let dir = (tips[1] - g.fingers[0].mcp).normalize();
+    assert!(
+        dir.angle_between(Vec3::X) < 12f32.to_radians(),
+        "bent index points {dir}"
+    );
+    // hooked = 044: knuckle straight, both end joints fully bent.
+    let hooked = with("hooked").fingers[1];
+    assert!(hooked.mcp == 0.0 && (hooked.pip.to_degrees() - 100.0).abs() < 1e-3);
+    // round = 222 sits between straight and dblhooked at every joint.
+    let round = with("round").fingers[2];
+    let dbl = with("dblhooked").fingers[2];
+    assert!(round.mcp > 0.0 && round.mcp < dbl.mcp && round.pip < dbl.pip && round.dip < dbl.dip);
+    // A per-finger bend overrides the main bend for that finger only.
+    let mut s = HandshapeSpec::base(BaseForm::Flat);
+    s.bend = Some(BendCode::parse("bent").unwrap());
+    s.digit_bends[2] = Some(BendCode::STRAIGHT);
+    let p = pose(s, &g);
+    assert!(p.fingers[1].mcp == 0.0 && p.fingers[0].mcp > 1.5);
+}
+
+#[test]
+fn thumb_positions_move_the_thumb_tip() {
+    let g = HandGeometry::hanim_default();
+    let tip = |t: ThumbPosition| {
+        let mut s = HandshapeSpec::base(BaseForm::Flat);
+        s.thumb = Some(t);
+        pose(s, &g).tips(&g, Side::Right)[0]
+    };
+    let out = tip(ThumbPosition::OUT);
+    let across = tip(ThumbPosition::ACROSS);
+    let opposed = tip(ThumbPosition::OPPOSED);
+    let alongside = tip(ThumbPosition::ALONGSIDE);
+    // Out sticks furthest to the thumb side; across reaches furthest toward the little finger;
+    // opposed stands furthest in front of the palm.
+    assert!(out.z > alongside.z && out.z > across.z && out.z > opposed.z);
+    assert!(across.z < alongside.z && across.z < out.z);
+    assert!(opposed.x > out.x && opposed.x > alongside.x);
+}
+
+#[test]
+fn every_combination_is_finite_mirrored_and_within_finger_limits() {
+    let g = HandGeometry::hanim_default();
+    let thumbs = [
+        None,
+        Some(ThumbPosition::OUT),
+        Some(ThumbPosition::ACROSS),
+        Some(ThumbPosition::OPPOSED),
+        Some(ThumbPosition::HALF_OUT),
+    ];
+    let bends = [
+        None,
+        Some("bent"),
+        Some("round"),
+        Some("hooked"),
+        Some("dblbent"),
+        Some("dblhooked"),
+        Some("halfbent"),
+    ];
+    let mut count = 0;
+    for base in BaseForm::ALL {
+        for thumb in thumbs {
+            for bend in bends {
+                let mut s = HandshapeSpec::base(base);
+                s.thumb = thumb;
+                s.bend = bend.map(|b| BendCode::parse(b).unwrap());
+                let p = pose(s, &g);
+                let right = p.tips(&g, Side::Right);
+                let left = p.tips(&g, Side::Left);
+                for (r, l) in right.iter().zip(left.iter()) {
+                    assert!(r.is_finite());
+                    assert_eq!(*l, Vec3::new(-r.x, r.y, r.z));
+                }
+                for f in &p.fingers {
+                    assert!(
+                        f.mcp <= 90f32.to_radians() + 1e-4 && f.pip <= 100f32.to_radians() + 1e-4
+                    );
+                }
+                assert!(
+                    p.joint_rotations(Side::Left)
+                        .iter()
+                        .all(|q| q.is_finite() && q.is_normalized())
+                );
+                count += 1;
+            }
+        }
+    }
+    assert_eq!(count, 12 * 5 * 7);
+}
+
+#[test]
+fn bad_values_are_refused() {
+    let g = HandGeometry::hanim_default();
+    let mut s = HandshapeSpec::base(BaseForm::Flat);
+    s.splay = Some(3);
+    assert!(solve_handshape(&s, &g).is_err());
+    let mut s = HandshapeSpec::base(BaseForm::Flat);
+    s.bend = Some(BendCode {
+        base: 7,
+        middle: 0,
+        end: 0,
+    });
+    assert!(solve_handshape(&s, &g).is_err());
+    let mut broken = g;
+    broken.fingers[0].tip = broken.fingers[0].dip;
+    assert!(solve_handshape(&HandshapeSpec::base(BaseForm::Fist), &broken).is_err());
+}
