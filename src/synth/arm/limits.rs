@@ -16,8 +16,13 @@ pub const FOREARM_PRONATION: JointRange = JointRange::degrees(-80.0, 80.0);
 pub const WRIST_FLEXION: JointRange = JointRange::degrees(-70.0, 80.0);
 /// Wrist radial (+) 20° / ulnar (−) 30° deviation (AAOS).
 pub const WRIST_DEVIATION: JointRange = JointRange::degrees(-30.0, 20.0);
-/// Humeral internal (+) 70° / external (−) 90° rotation (AAOS).
-pub const SHOULDER_ROTATION: JointRange = JointRange::degrees(-90.0, 70.0);
+/// Humeral internal (+) / external (−) rotation, as [`ShoulderAngles::rotation`] measures it.
+/// AAOS gives 70° internal / 90° external, measured clinically at 90° abduction. The twist
+/// measured here is relative to the shortest-arc swing out of the hanging pose, which adds
+/// the arm's horizontal adduction: a hand placed on the front of the opposite shoulder (a
+/// posture every signer reaches) measures ≈ 90° here. Internal is therefore widened to 100°
+/// until a clinical (plane-of-elevation) twist reference replaces this one.
+pub const SHOULDER_ROTATION: JointRange = JointRange::degrees(-90.0, 100.0);
 
 /// Largest upper-arm elevation (degrees from hanging) per plane of elevation (degrees:
 /// 0 = abduction, out to the side; 90 = flexion, forward; 180 = across the body; −90 =
