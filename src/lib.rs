@@ -6,4 +6,5 @@
 //! [`lexicon`] as the store, and [`render`], [`export`] and [`metrics`] as consumers.
 //! The editor ([`app`]) re-runs the pipeline on every edit.
 
+pub mod app;
 pub mod notation;

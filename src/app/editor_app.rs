@@ -1,0 +1,362 @@
+//! The eframe application: the window layout, keyboard shortcuts, and the glue that turns what
+//! the panels report into edits of the session.
+//!
+//! Layout: menu bar; the notation field across the top; the palette on the left; the signs of
+//! the file on the right (the lexicon panel and the SiGML tree join it); the problems list at
+//! the bottom; the centre shows the symbol explanation and the sign's structure (the 3D preview
+//! takes it over when the renderer lands).
+
+use super::fonts;
+use super::palette::Palette;
+use super::panels::notation_field::{self, NameEntry};
+use super::panels::signs::SignsAction;
+use super::panels::{self, ERROR_COLOR};
+use super::selection::Selection;
+use super::session::Session;
+use crate::notation::{Diagnostic, Severity, names};
+use egui::{Id, Key, KeyboardShortcut, Modifiers};
+use std::path::PathBuf;
+
+/// Options the program passes in (from its command line and environment).
+#[derive(Clone, Debug, Default)]
+pub struct EditorOptions {
+    /// Close the window after this many frames (for the window smoke test in CI).
+    pub exit_after_frames: Option<u64>,
+}
+
+/// A message in the status bar: what the last file operation did.
+#[derive(Clone, Debug)]
+pub(super) struct StatusMessage {
+    pub(super) text: String,
+    pub(super) is_error: bool,
+}
+
+/// Something that would discard unsaved changes, waiting for the user to confirm.
+#[derive(Clone, Debug)]
+pub(super) enum PendingDiscard {
+    Open(PathBuf),
+    NewFile,
+    Quit,
+}
+
+const UNDO: KeyboardShortcut = KeyboardShortcut::new(Modifiers::COMMAND, Key::Z);
+const REDO: KeyboardShortcut =
+    KeyboardShortcut::new(Modifiers::COMMAND.plus(Modifiers::SHIFT), Key::Z);
+const REDO_ALTERNATIVE: KeyboardShortcut = KeyboardShortcut::new(Modifiers::COMMAND, Key::Y);
+const OPEN: KeyboardShortcut = KeyboardShortcut::new(Modifiers::COMMAND, Key::O);
+const SAVE: KeyboardShortcut = KeyboardShortcut::new(Modifiers::COMMAND, Key::S);
+const SAVE_AS: KeyboardShortcut =
+    KeyboardShortcut::new(Modifiers::COMMAND.plus(Modifiers::SHIFT), Key::S);
+
+/// Width the palette panel opens at: eight palette buttons per row (the eight directions of
+/// one plane) plus the scroll bar.
+const PALETTE_PANEL_WIDTH: f32 = 340.0;
+/// Width the signs panel opens at.
+const SIGNS_PANEL_WIDTH: f32 = 240.0;
+/// Height the problems list opens at: about five rows.
+const PROBLEMS_PANEL_HEIGHT: f32 = 120.0;
+
+/// The signloom editor.
+pub struct EditorApp {
+    pub(super) session: Session,
+    palette: Palette,
+    palette_query: String,
+    name_entry: NameEntry,
+    paste_problems: Vec<Diagnostic>,
+    pub(super) status: Option<StatusMessage>,
+    pub(super) pending_discard: Option<PendingDiscard>,
+    pub(super) close_confirmed: bool,
+    exit_after_frames: Option<u64>,
+    frames: u64,
+    title: String,
+}
+
+impl EditorApp {
+    /// The editor on `session`; installs the HamNoSys font in `ctx`.
+    pub fn new(ctx: &egui::Context, session: Session, options: EditorOptions) -> EditorApp {
+        fonts::install(ctx);
+        ctx.memory_mut(|m| m.request_focus(notation_field::field_id()));
+        EditorApp {
+            session,
+            palette: Palette::default_palette(),
+            palette_query: String::new(),
+            name_entry: NameEntry::default(),
+            paste_problems: Vec::new(),
+            status: None,
+            pending_discard: None,
+            close_confirmed: false,
+            exit_after_frames: options.exit_after_frames,
+            frames: 0,
+            title: String::new(),
+        }
+    }
+
+    /// The signs being edited.
+    pub fn session(&self) -> &Session {
+        &self.session
+    }
+
+    /// The name typed so far for keyboard entry.
+    pub fn typed_name(&self) -> &str {
+        &self.name_entry.typed
+    }
+
+    /// Undo/redo and file shortcuts. Undo is left to a focused text box (gloss, search), which
+    /// has its own.
+    fn handle_shortcuts(&mut self, ctx: &egui::Context) {
+        let text_box_focused = ctx
+            .memory(|m| m.focused())
+            .is_some_and(|id| id == gloss_id() || id == panels::palette::search_id());
+        if !text_box_focused {
+            let redo = ctx
+                .input_mut(|i| i.consume_shortcut(&REDO) || i.consume_shortcut(&REDO_ALTERNATIVE));
+            let undo = !redo && ctx.input_mut(|i| i.consume_shortcut(&UNDO));
+            if redo {
+                self.session.current_mut().redo();
+            }
+            if undo {
+                self.session.current_mut().undo();
+            }
+        }
+        if ctx.input_mut(|i| i.consume_shortcut(&SAVE_AS)) {
+            self.save_as_dialog();
+        }
+        if ctx.input_mut(|i| i.consume_shortcut(&SAVE)) {
+            self.save();
+        }
+        if ctx.input_mut(|i| i.consume_shortcut(&OPEN)) {
+            self.open_dialog();
+        }
+    }
+
+    /// Counts frames for `exit_after_frames`; keeps frames coming while counting.
+    fn count_frame(&mut self, ctx: &egui::Context) {
+        let Some(limit) = self.exit_after_frames else {
+            return;
+        };
+        self.frames += 1;
+        if self.frames >= limit {
+            self.close_confirmed = true;
+            ctx.send_viewport_cmd(egui::ViewportCommand::Close);
+        } else {
+            ctx.request_repaint();
+        }
+    }
+
+    /// Keeps the window title on the file name and its modified state.
+    fn update_title(&mut self, ctx: &egui::Context) {
+        let file = self
+            .session
+            .file()
+            .and_then(|path| path.file_name())
+            .map_or_else(
+                || "untitled".to_owned(),
+                |name| name.to_string_lossy().into_owned(),
+            );
+        let modified = if self.session.is_modified() { " *" } else { "" };
+        let title = format!("{file}{modified} - signloom");
+        if title != self.title {
+            ctx.send_viewport_cmd(egui::ViewportCommand::Title(title.clone()));
+            self.title = title;
+        }
+    }
+
+    fn menu_bar(&mut self, ui: &mut egui::Ui) {
+        egui::MenuBar::new().ui(ui, |ui| {
+            ui.menu_button("File", |ui| {
+                if ui.button("New file").clicked() {
+                    self.request_discard(PendingDiscard::NewFile);
+                }
+                if ui
+                    .add(
+                        egui::Button::new("Open...").shortcut_text(ui.ctx().format_shortcut(&OPEN)),
+                    )
+                    .clicked()
+                {
+                    self.open_dialog();
+                }
+                if ui
+                    .add(egui::Button::new("Save").shortcut_text(ui.ctx().format_shortcut(&SAVE)))
+                    .clicked()
+                {
+                    self.save();
+                }
+                if ui
+                    .add(
+                        egui::Button::new("Save as...")
+                            .shortcut_text(ui.ctx().format_shortcut(&SAVE_AS)),
+                    )
+                    .clicked()
+                {
+                    self.save_as_dialog();
+                }
+                ui.separator();
+                if ui.button("Quit").clicked() {
+                    ui.ctx().send_viewport_cmd(egui::ViewportCommand::Close);
+                }
+            });
+            ui.menu_button("Edit", |ui| {
+                let doc = self.session.current_mut();
+                let undo = egui::Button::new("Undo").shortcut_text(ui.ctx().format_shortcut(&UNDO));
+                if ui.add_enabled(doc.can_undo(), undo).clicked() {
+                    doc.undo();
+                }
+                let redo = egui::Button::new("Redo").shortcut_text(ui.ctx().format_shortcut(&REDO));
+                if ui.add_enabled(doc.can_redo(), redo).clicked() {
+                    doc.redo();
+                }
+                ui.separator();
+                if ui.button("Select all").clicked() {
+                    doc.select(Selection::range(0..doc.len()));
+                }
+                let has_selection = !doc.selection().is_caret();
+                if ui
+                    .add_enabled(has_selection, egui::Button::new("Copy as symbol names"))
+                    .clicked()
+                {
+                    ui.ctx().copy_text(names::to_names(&doc.selected_text()));
+                }
+            });
+            ui.menu_button("Sign", |ui| {
+                if ui.button("New sign").clicked() {
+                    self.session.add_sign();
+                }
+            });
+            ui.separator();
+            self.status_line(ui);
+        });
+    }
+
+    fn status_line(&self, ui: &mut egui::Ui) {
+        let doc = self.session.current();
+        let errors = doc.analysis().count(Severity::Error);
+        let warnings = doc.analysis().count(Severity::Warning);
+        ui.label(format!(
+            "sign {} of {} · {} symbols · {errors} errors · {warnings} warnings",
+            self.session.current_index() + 1,
+            self.session.signs().len(),
+            doc.len()
+        ));
+        if let Some(status) = &self.status {
+            ui.separator();
+            if status.is_error {
+                ui.colored_label(ERROR_COLOR, &status.text);
+            } else {
+                ui.label(&status.text);
+            }
+        }
+    }
+
+    fn notation_panel(&mut self, ui: &mut egui::Ui) -> Option<usize> {
+        let doc = self.session.current_mut();
+        ui.horizontal(|ui| {
+            ui.label("Gloss");
+            let mut gloss = doc.gloss().to_owned();
+            let response = ui.add(
+                egui::TextEdit::singleline(&mut gloss)
+                    .id(gloss_id())
+                    .hint_text("the sign's name, e.g. HOUSE")
+                    .desired_width(240.0),
+            );
+            if response.changed() {
+                doc.set_gloss(&gloss);
+            }
+            if response.lost_focus() {
+                doc.seal_history();
+            }
+        });
+        let output = notation_field::show(ui, doc, &mut self.name_entry);
+        if !output.paste_problems.is_empty() {
+            self.paste_problems = output.paste_problems;
+        }
+        output.hovered_symbol
+    }
+
+    fn palette_panel(&mut self, ui: &mut egui::Ui) {
+        ui.heading("Palette");
+        if let Some(symbol) = panels::palette::show(ui, &self.palette, &mut self.palette_query) {
+            self.session
+                .current_mut()
+                .replace_selection(&symbol.code.to_string());
+            ui.memory_mut(|m| m.request_focus(notation_field::field_id()));
+        }
+    }
+
+    fn signs_panel(&mut self, ui: &mut egui::Ui) {
+        match panels::signs::show(ui, &self.session) {
+            Some(SignsAction::Select(index)) => self.session.select_sign(index),
+            Some(SignsAction::Add) => self.session.add_sign(),
+            None => {}
+        }
+    }
+
+    fn problems_panel(&mut self, ui: &mut egui::Ui) {
+        ui.heading("Problems");
+        let doc = self.session.current();
+        let clicked = panels::problems::show(
+            ui,
+            &doc.analysis().parsed().diagnostics,
+            &self.paste_problems,
+            self.session.file_problems(),
+        );
+        if let Some(span) = clicked {
+            self.session
+                .current_mut()
+                .select(Selection::range(span.start..span.end));
+            ui.memory_mut(|m| m.request_focus(notation_field::field_id()));
+        }
+    }
+
+    fn central_panel(&mut self, ui: &mut egui::Ui, hovered: Option<usize>) {
+        let doc = self.session.current();
+        let explained = hovered.or_else(|| doc.selection().focused_symbol(doc.len()));
+        if let Some(index) = panels::structure::show(ui, doc, explained) {
+            self.session
+                .current_mut()
+                .select(Selection::range(index..index + 1));
+            ui.memory_mut(|m| m.request_focus(notation_field::field_id()));
+        }
+    }
+}
+
+/// The gloss field's id.
+fn gloss_id() -> Id {
+    Id::unique("signloom.gloss")
+}
+
+impl eframe::App for EditorApp {
+    fn ui(&mut self, ui: &mut egui::Ui, _frame: &mut eframe::Frame) {
+        let ctx = ui.ctx().clone();
+        self.count_frame(&ctx);
+        self.handle_close_request(&ctx);
+        self.handle_dropped_files(&ctx);
+        self.handle_shortcuts(&ctx);
+
+        egui::Panel::top("menu").show(ui, |ui| self.menu_bar(ui));
+        let hovered = egui::Panel::top("notation")
+            .show(ui, |ui| {
+                ui.add_space(4.0);
+                let hovered = self.notation_panel(ui);
+                ui.add_space(4.0);
+                hovered
+            })
+            .inner;
+        egui::Panel::bottom("problems")
+            .resizable(true)
+            .default_size(PROBLEMS_PANEL_HEIGHT)
+            .show(ui, |ui| self.problems_panel(ui));
+        egui::Panel::left("palette")
+            .resizable(true)
+            .default_size(PALETTE_PANEL_WIDTH)
+            .show(ui, |ui| self.palette_panel(ui));
+        egui::Panel::right("signs")
+            .resizable(true)
+            .default_size(SIGNS_PANEL_WIDTH)
+            .show(ui, |ui| self.signs_panel(ui));
+        egui::CentralPanel::default().show(ui, |ui| self.central_panel(ui, hovered));
+
+        self.confirm_discard(&ctx);
+        self.show_file_drop_hint(&ctx);
+        self.update_title(&ctx);
+    }
+}

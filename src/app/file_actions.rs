@@ -1,0 +1,182 @@
+//! The editor's file operations: open and save through native dialogs (rfd), files dropped on
+//! the window, and the confirmation before unsaved changes are discarded.
+
+use super::editor_app::{EditorApp, PendingDiscard, StatusMessage};
+use super::session::Session;
+use std::path::{Path, PathBuf};
+
+/// File-name extensions offered for HamNoSys text files.
+const TEXT_EXTENSIONS: &[&str] = &["txt", "hns", "tsv"];
+
+impl EditorApp {
+    /// Asks for a file to open.
+    pub(super) fn open_dialog(&mut self) {
+        let picked = rfd::FileDialog::new()
+            .set_title("Open signs")
+            .add_filter("HamNoSys text", TEXT_EXTENSIONS)
+            .add_filter("All files", &["*"])
+            .pick_file();
+        if let Some(path) = picked {
+            self.request_discard(PendingDiscard::Open(path));
+        }
+    }
+
+    /// Saves to the session's file, or asks where if it has none.
+    pub(super) fn save(&mut self) {
+        match self.session.file().map(Path::to_owned) {
+            Some(path) => self.save_to(&path),
+            None => self.save_as_dialog(),
+        }
+    }
+
+    /// Asks where to save, then saves there.
+    pub(super) fn save_as_dialog(&mut self) {
+        let picked = rfd::FileDialog::new()
+            .set_title("Save signs")
+            .add_filter("HamNoSys text", TEXT_EXTENSIONS)
+            .set_file_name("signs.txt")
+            .save_file();
+        if let Some(path) = picked {
+            self.save_to(&path);
+        }
+    }
+
+    fn save_to(&mut self, path: &Path) {
+        self.status = Some(match self.session.save_as(path) {
+            Ok(()) => StatusMessage {
+                text: format!("saved {}", path.display()),
+                is_error: false,
+            },
+            Err(error) => StatusMessage {
+                text: error.to_string(),
+                is_error: true,
+            },
+        });
+    }
+
+    /// Opens `path` now, replacing the session (the caller has dealt with unsaved changes).
+    pub fn open_file(&mut self, path: &Path) {
+        self.status = Some(match Session::open(path) {
+            Ok(session) => {
+                let count = session.signs().len();
+                self.session = session;
+                StatusMessage {
+                    text: format!("opened {} ({count} signs)", path.display()),
+                    is_error: false,
+                }
+            }
+            Err(error) => StatusMessage {
+                text: error.to_string(),
+                is_error: true,
+            },
+        });
+    }
+
+    /// Does `action` at once if nothing is unsaved, else asks first.
+    pub(super) fn request_discard(&mut self, action: PendingDiscard) {
+        if self.session.is_modified() {
+            self.pending_discard = Some(action);
+        } else {
+            self.discard_and(action);
+        }
+    }
+
+    fn discard_and(&mut self, action: PendingDiscard) {
+        match action {
+            PendingDiscard::Open(path) => self.open_file(&path),
+            PendingDiscard::NewFile => {
+                self.session = Session::new();
+                self.status = None;
+            }
+            PendingDiscard::Quit => {
+                self.close_confirmed = true;
+            }
+        }
+    }
+
+    /// A close request with unsaved changes is held back until the user confirms.
+    pub(super) fn handle_close_request(&mut self, ctx: &egui::Context) {
+        if ctx.input(|i| i.viewport().close_requested())
+            && self.session.is_modified()
+            && !self.close_confirmed
+        {
+            ctx.send_viewport_cmd(egui::ViewportCommand::CancelClose);
+            self.pending_discard = Some(PendingDiscard::Quit);
+        }
+    }
+
+    /// The "discard unsaved changes?" dialog.
+    pub(super) fn confirm_discard(&mut self, ctx: &egui::Context) {
+        let Some(action) = self.pending_discard.clone() else {
+            return;
+        };
+        let question = match &action {
+            PendingDiscard::Open(path) => {
+                format!("Open {} and discard the unsaved changes?", path.display())
+            }
+            PendingDiscard::NewFile => {
+                "Start a new file and discard the unsaved changes?".to_owned()
+            }
+            PendingDiscard::Quit => "Quit and discard the unsaved changes?".to_owned(),
+        };
+        let mut decision = None;
+        egui::Modal::new(egui::Id::unique("signloom.discard")).show(ctx, |ui| {
+            ui.heading("Unsaved changes");
+            ui.label(question);
+            ui.horizontal(|ui| {
+                if ui.button("Discard").clicked() {
+                    decision = Some(true);
+                }
+                if ui.button("Cancel").clicked() {
+                    decision = Some(false);
+                }
+            });
+        });
+        match decision {
+            Some(true) => {
+                self.pending_discard = None;
+                let quitting = matches!(action, PendingDiscard::Quit);
+                self.discard_and(action);
+                if quitting {
+                    ctx.send_viewport_cmd(egui::ViewportCommand::Close);
+                }
+            }
+            Some(false) => self.pending_discard = None,
+            None => {}
+        }
+    }
+
+    /// Opens the first file dropped on the window.
+    pub(super) fn handle_dropped_files(&mut self, ctx: &egui::Context) {
+        let dropped: Option<PathBuf> = ctx.input(|i| {
+            i.raw
+                .dropped_files
+                .iter()
+                .map(|file| file.path().to_owned())
+                .find(|path| !path.as_os_str().is_empty())
+        });
+        if let Some(path) = dropped {
+            self.request_discard(PendingDiscard::Open(path));
+        }
+    }
+
+    /// While a file is dragged over the window, says what dropping it does.
+    pub(super) fn show_file_drop_hint(&self, ctx: &egui::Context) {
+        if ctx.input(|i| i.raw.hovered_files.is_empty()) {
+            return;
+        }
+        let painter = ctx.layer_painter(egui::LayerId::new(
+            egui::Order::Foreground,
+            egui::Id::unique("file drop hint"),
+        ));
+        let screen = ctx.content_rect();
+        painter.rect_filled(screen, 0.0, egui::Color32::from_black_alpha(160));
+        painter.text(
+            screen.center(),
+            egui::Align2::CENTER_CENTER,
+            "Drop a HamNoSys text file to open it",
+            egui::FontId::proportional(24.0),
+            egui::Color32::WHITE,
+        );
+    }
+}

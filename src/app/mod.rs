@@ -1,0 +1,42 @@
+//! The egui/eframe editor. Pure state (no egui) lives in [`document`], [`history`],
+//! [`selection`], [`analysis`], [`palette`], [`completion`], [`sign_file`] and [`session`], and
+//! is unit-tested on its own; [`panels`] draws it, one file per panel; [`editor_app`] is the
+//! eframe application that lays the panels out and routes their actions into edits.
+
+pub mod analysis;
+pub mod completion;
+pub mod document;
+pub mod editor_app;
+mod file_actions;
+pub mod fonts;
+pub mod history;
+pub mod palette;
+pub mod panels;
+pub mod selection;
+pub mod session;
+pub mod sign_file;
+
+pub use document::SignDocument;
+pub use editor_app::{EditorApp, EditorOptions};
+pub use session::Session;
+
+/// The window size the editor opens at, and the size its screenshots and snapshot are taken
+/// at: the smallest common laptop screen, so every panel fits without scrolling.
+pub const WINDOW_SIZE: [f32; 2] = [1280.0, 800.0];
+
+/// Opens the editor window and runs it until it is closed.
+pub fn run(session: Session, options: EditorOptions) -> Result<(), eframe::Error> {
+    let native = eframe::NativeOptions {
+        renderer: eframe::Renderer::Wgpu,
+        viewport: egui::ViewportBuilder::default()
+            .with_inner_size(WINDOW_SIZE)
+            .with_title("signloom")
+            .with_drag_and_drop(true),
+        ..Default::default()
+    };
+    eframe::run_native(
+        "signloom",
+        native,
+        Box::new(move |cc| Ok(Box::new(EditorApp::new(&cc.egui_ctx, session, options)))),
+    )
+}

@@ -1,0 +1,79 @@
+//! The problems list: every diagnostic of the current sign (click one to select its symbols
+//! in the notation field), problems found when the file was read, and names that could not be
+//! read from the last paste.
+
+use super::{WARNING_COLOR, severity_color};
+use crate::app::sign_file::FileProblem;
+use crate::notation::{Diagnostic, Span};
+use egui::{RichText, Ui};
+
+/// Draws the list; returns the span of the diagnostic clicked this frame.
+pub fn show(
+    ui: &mut Ui,
+    diagnostics: &[Diagnostic],
+    paste_problems: &[Diagnostic],
+    file_problems: &[FileProblem],
+) -> Option<Span> {
+    let mut clicked = None;
+    egui::ScrollArea::vertical()
+        .auto_shrink([false, false])
+        .show(ui, |ui| {
+            if diagnostics.is_empty() && paste_problems.is_empty() && file_problems.is_empty() {
+                ui.weak("No problems: the sign is well-formed.");
+            }
+            for diagnostic in diagnostics {
+                let text = RichText::new(format!(
+                    "{}  {}  {}",
+                    diagnostic.severity.as_str(),
+                    span_text(diagnostic.span),
+                    diagnostic_text(diagnostic)
+                ))
+                .color(severity_color(diagnostic.severity));
+                let row = ui
+                    .selectable_label(false, text)
+                    .on_hover_text("Select these symbols in the notation field");
+                if row.clicked() {
+                    clicked = Some(diagnostic.span);
+                }
+            }
+            for problem in paste_problems {
+                ui.colored_label(
+                    severity_color(problem.severity),
+                    format!(
+                        "pasted text, name {}: {}",
+                        problem.span.start + 1,
+                        diagnostic_text(problem)
+                    ),
+                );
+            }
+            for problem in file_problems {
+                ui.colored_label(
+                    WARNING_COLOR,
+                    format!("file, line {}: {}", problem.line, problem.message),
+                );
+            }
+        });
+    clicked
+}
+
+/// "symbol 3" or "symbols 3–5" (counting from 1, as a transcriber counts), or "at 3" for a
+/// point between symbols.
+fn span_text(span: Span) -> String {
+    match span.len() {
+        0 => format!("before symbol {}", span.start + 1),
+        1 => format!("symbol {}", span.start + 1),
+        _ => format!("symbols {}-{}", span.start + 1, span.end),
+    }
+}
+
+fn diagnostic_text(diagnostic: &Diagnostic) -> String {
+    if diagnostic.expected.is_empty() {
+        diagnostic.message.clone()
+    } else {
+        format!(
+            "{} (expected {})",
+            diagnostic.message,
+            diagnostic.expected.join(", ")
+        )
+    }
+}
