@@ -7,4 +7,10 @@
 //! The editor ([`app`]) re-runs the pipeline on every edit.
 
 pub mod app;
+pub mod lexicon;
+pub mod metrics;
 pub mod notation;
+pub mod phonology;
+pub mod render;
+pub mod sigml;
+pub mod synth;
