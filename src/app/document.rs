@@ -80,6 +80,11 @@ impl SignDocument {
         self.modified = false;
     }
 
+    /// Marks the sign as not yet saved (a sign added in the editor).
+    pub fn mark_modified(&mut self) {
+        self.modified = true;
+    }
+
     /// True if Undo would do something.
     pub fn can_undo(&self) -> bool {
         self.history.can_undo()

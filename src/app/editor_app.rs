@@ -51,8 +51,9 @@ const SAVE_AS: KeyboardShortcut =
 /// Width the palette panel opens at: eight palette buttons per row (the eight directions of
 /// one plane) plus the scroll bar.
 const PALETTE_PANEL_WIDTH: f32 = 340.0;
-/// Width the signs panel opens at.
-const SIGNS_PANEL_WIDTH: f32 = 240.0;
+/// Width the signs and SiGML panel opens at: room for a `hamgestural_sign` line with its
+/// gloss and for attribute lists such as `extfidir="u" palmor="l"`.
+const SIGNS_PANEL_WIDTH: f32 = 300.0;
 /// Height the problems list opens at: about five rows.
 const PROBLEMS_PANEL_HEIGHT: f32 = 120.0;
 
@@ -69,6 +70,8 @@ pub struct EditorApp {
     exit_after_frames: Option<u64>,
     frames: u64,
     title: String,
+    /// The manual elements highlighted in the SiGML tree last frame (to scroll when it moves).
+    tree_highlight: std::ops::Range<usize>,
 }
 
 impl EditorApp {
@@ -88,6 +91,7 @@ impl EditorApp {
             exit_after_frames: options.exit_after_frames,
             frames: 0,
             title: String::new(),
+            tree_highlight: 0..0,
         }
     }
 
@@ -190,6 +194,9 @@ impl EditorApp {
                 {
                     self.save_as_dialog();
                 }
+                if ui.button("Export gestural SiGML...").clicked() {
+                    self.export_gestural_dialog();
+                }
                 ui.separator();
                 if ui.button("Quit").clicked() {
                     ui.ctx().send_viewport_cmd(egui::ViewportCommand::Close);
@@ -288,6 +295,36 @@ impl EditorApp {
             Some(SignsAction::Add) => self.session.add_sign(),
             None => {}
         }
+        ui.separator();
+        ui.heading("SiGML");
+        let hns = crate::sigml::write::hns_element(&self.session.current_hns());
+        let doc = self.session.current();
+        let gestural = crate::sigml::gestural::write_sign(&crate::phonology::SignSpec {
+            gloss: doc.gloss().to_owned(),
+            ..doc.analysis().gestural().0.clone()
+        });
+        let selection = doc.selection();
+        let highlighted = if selection.is_caret() {
+            doc.selection()
+                .focused_symbol(doc.len())
+                .map_or(0..0, |i| i..i + 1)
+        } else {
+            selection.symbols()
+        };
+        let view = panels::sigml_tree::TreeView {
+            hns: &hns,
+            gestural: &gestural,
+            highlight_moved: highlighted != self.tree_highlight,
+            highlighted: highlighted.clone(),
+        };
+        let clicked = panels::sigml_tree::show(ui, &view);
+        self.tree_highlight = highlighted;
+        if let Some(index) = clicked {
+            self.session
+                .current_mut()
+                .select(Selection::range(index..index + 1));
+            ui.memory_mut(|m| m.request_focus(notation_field::field_id()));
+        }
     }
 
     fn problems_panel(&mut self, ui: &mut egui::Ui) {
@@ -296,8 +333,9 @@ impl EditorApp {
         let clicked = panels::problems::show(
             ui,
             &doc.analysis().parsed().diagnostics,
+            &doc.analysis().gestural().1,
             &self.paste_problems,
-            self.session.file_problems(),
+            self.session.read_problems(),
         );
         if let Some(span) = clicked {
             self.session

@@ -2,18 +2,24 @@
 //! the window, and the confirmation before unsaved changes are discarded.
 
 use super::editor_app::{EditorApp, PendingDiscard, StatusMessage};
-use super::session::Session;
+use super::session::{SIGML_EXTENSIONS, Session};
 use std::path::{Path, PathBuf};
 
 /// File-name extensions offered for HamNoSys text files.
 const TEXT_EXTENSIONS: &[&str] = &["txt", "hns", "tsv"];
 
+/// The file types the open and save dialogs offer, SiGML first.
+fn sign_file_dialog(title: &str) -> rfd::FileDialog {
+    rfd::FileDialog::new()
+        .set_title(title)
+        .add_filter("SiGML", SIGML_EXTENSIONS)
+        .add_filter("HamNoSys text", TEXT_EXTENSIONS)
+}
+
 impl EditorApp {
     /// Asks for a file to open.
     pub(super) fn open_dialog(&mut self) {
-        let picked = rfd::FileDialog::new()
-            .set_title("Open signs")
-            .add_filter("HamNoSys text", TEXT_EXTENSIONS)
+        let picked = sign_file_dialog("Open signs")
             .add_filter("All files", &["*"])
             .pick_file();
         if let Some(path) = picked {
@@ -31,22 +37,54 @@ impl EditorApp {
 
     /// Asks where to save, then saves there.
     pub(super) fn save_as_dialog(&mut self) {
-        let picked = rfd::FileDialog::new()
-            .set_title("Save signs")
-            .add_filter("HamNoSys text", TEXT_EXTENSIONS)
-            .set_file_name("signs.txt")
+        let picked = sign_file_dialog("Save signs")
+            .set_file_name("signs.sigml")
             .save_file();
         if let Some(path) = picked {
             self.save_to(&path);
         }
     }
 
+    /// Asks where to write the gestural SiGML of every sign (what the synthesizer performs),
+    /// and writes it; the session's own file is not changed.
+    pub(super) fn export_gestural_dialog(&mut self) {
+        let picked = rfd::FileDialog::new()
+            .set_title("Export gestural SiGML")
+            .add_filter("SiGML", SIGML_EXTENSIONS)
+            .set_file_name("signs-gestural.sigml")
+            .save_file();
+        if let Some(path) = picked {
+            self.status = Some(match self.session.export_gestural(&path) {
+                Ok(()) => StatusMessage {
+                    text: format!("exported gestural SiGML to {}", path.display()),
+                    is_error: false,
+                },
+                Err(error) => StatusMessage {
+                    text: error.to_string(),
+                    is_error: true,
+                },
+            });
+        }
+    }
+
     fn save_to(&mut self, path: &Path) {
         self.status = Some(match self.session.save_as(path) {
-            Ok(()) => StatusMessage {
-                text: format!("saved {}", path.display()),
-                is_error: false,
-            },
+            Ok(report) => {
+                let mut text = format!("saved {}", path.display());
+                if report.units_left_out > 0 {
+                    text.push_str(&format!(
+                        "; {} gestural or other units left out (a text file holds HamNoSys only: save as .sigml to keep them)",
+                        report.units_left_out
+                    ));
+                }
+                if report.glosses_changed {
+                    text.push_str("; tabs and line breaks in glosses were written as spaces");
+                }
+                StatusMessage {
+                    text,
+                    is_error: report.units_left_out > 0,
+                }
+            }
             Err(error) => StatusMessage {
                 text: error.to_string(),
                 is_error: true,
@@ -174,7 +212,7 @@ impl EditorApp {
         painter.text(
             screen.center(),
             egui::Align2::CENTER_CENTER,
-            "Drop a HamNoSys text file to open it",
+            "Drop a .sigml or HamNoSys text file to open it",
             egui::FontId::proportional(24.0),
             egui::Color32::WHITE,
         );

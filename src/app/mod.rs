@@ -1,5 +1,5 @@
 //! The egui/eframe editor. Pure state (no egui) lives in [`document`], [`history`],
-//! [`selection`], [`analysis`], [`palette`], [`completion`], [`sign_file`] and [`session`], and
+//! [`selection`], [`analysis`], [`palette`], [`completion`] and [`session`], and
 //! is unit-tested on its own; [`panels`] draws it, one file per panel; [`editor_app`] is the
 //! eframe application that lays the panels out and routes their actions into edits.
 
@@ -14,7 +14,6 @@ pub mod palette;
 pub mod panels;
 pub mod selection;
 pub mod session;
-pub mod sign_file;
 
 pub use document::SignDocument;
 pub use editor_app::{EditorApp, EditorOptions};

@@ -4,6 +4,7 @@
 pub mod notation_field;
 pub mod palette;
 pub mod problems;
+pub mod sigml_tree;
 pub mod signs;
 pub mod structure;
 

@@ -1,24 +1,29 @@
 //! The problems list: every diagnostic of the current sign (click one to select its symbols
-//! in the notation field), problems found when the file was read, and names that could not be
-//! read from the last paste.
+//! in the notation field), what lowering to the gestural form had to remark, what reading the file found in this sign (with line:column), and
+//! names that could not be read from the last paste.
 
-use super::{WARNING_COLOR, severity_color};
-use crate::app::sign_file::FileProblem;
+use super::severity_color;
 use crate::notation::{Diagnostic, Span};
+use crate::sigml::SigmlDiagnostic;
 use egui::{RichText, Ui};
 
 /// Draws the list; returns the span of the diagnostic clicked this frame.
 pub fn show(
     ui: &mut Ui,
     diagnostics: &[Diagnostic],
+    lowering: &[Diagnostic],
     paste_problems: &[Diagnostic],
-    file_problems: &[FileProblem],
+    read_problems: &[SigmlDiagnostic],
 ) -> Option<Span> {
     let mut clicked = None;
     egui::ScrollArea::vertical()
         .auto_shrink([false, false])
         .show(ui, |ui| {
-            if diagnostics.is_empty() && paste_problems.is_empty() && file_problems.is_empty() {
+            if diagnostics.is_empty()
+                && lowering.is_empty()
+                && paste_problems.is_empty()
+                && read_problems.is_empty()
+            {
                 ui.weak("No problems: the sign is well-formed.");
             }
             for diagnostic in diagnostics {
@@ -36,6 +41,16 @@ pub fn show(
                     clicked = Some(diagnostic.span);
                 }
             }
+            for remark in lowering {
+                ui.colored_label(
+                    severity_color(remark.severity),
+                    format!(
+                        "gestural form, {}: {}",
+                        span_text(remark.span),
+                        diagnostic_text(remark)
+                    ),
+                );
+            }
             for problem in paste_problems {
                 ui.colored_label(
                     severity_color(problem.severity),
@@ -46,10 +61,14 @@ pub fn show(
                     ),
                 );
             }
-            for problem in file_problems {
+            for problem in read_problems {
                 ui.colored_label(
-                    WARNING_COLOR,
-                    format!("file, line {}: {}", problem.line, problem.message),
+                    severity_color(problem.diagnostic.severity),
+                    format!(
+                        "in the file, line {}: {}",
+                        problem.position,
+                        diagnostic_text(&problem.diagnostic)
+                    ),
                 );
             }
         });
