@@ -6,6 +6,7 @@
 //! [`lexicon`] as the store, and [`render`], [`export`] and [`metrics`] as consumers.
 //! The editor ([`app`]) re-runs the pipeline on every edit.
 
+pub mod app;
 pub mod avatar;
 pub mod lexicon;
 pub mod metrics;
