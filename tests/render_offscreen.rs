@@ -4,13 +4,19 @@
 mod render_support;
 
 use glam::{Quat, Vec3};
-use render_support::{luma, pixel_of, renderer};
+use render_support::{pixel_of, renderer};
 use signloom::render::camera::Framing;
 use signloom::render::scene::SceneElement;
 use signloom::render::{
     CameraPreset, Colour, FloorGrid, OrbitCamera, OverlayLayer, RenderError, RenderStyle, Scene,
     Shading, Shape,
 };
+
+/// Perceived brightness of an sRGB pixel (Rec. 601 weights), 0..255.
+pub fn luma(pixel: &image::Rgba<u8>) -> f32 {
+    let [r, g, b, _] = pixel.0;
+    0.299 * r as f32 + 0.587 * g as f32 + 0.114 * b as f32
+}
 
 const WIDTH: u32 = 160;
 const HEIGHT: u32 = 120;

@@ -11,9 +11,9 @@ use std::f32::consts::{FRAC_PI_2, PI};
 /// Vertical field of view of the presets that look at the whole body: 35° is a moderate
 /// telephoto (≈ a 37 mm lens on full frame), little perspective distortion of the face.
 pub const DEFAULT_VERTICAL_FOV: f32 = 35.0 * PI / 180.0;
-/// Vertical field of view of the signer's-view preset: wide (≈ 70°) so both hands stay in
+/// Vertical field of view of the signer's-view preset: wide (60°) so both hands stay in
 /// view when they move out to the sides of the signing space.
-pub const SIGNER_VIEW_VERTICAL_FOV: f32 = 70.0 * PI / 180.0;
+pub const SIGNER_VIEW_VERTICAL_FOV: f32 = 60.0 * PI / 180.0;
 /// How far the pitch may approach straight up/down: 89.5° keeps the view's up vector
 /// defined while the top preset still looks essentially straight down.
 pub const PITCH_LIMIT: f32 = 89.5 * PI / 180.0;
@@ -30,10 +30,18 @@ const DISTANCE_RANGE: (f32, f32) = (0.05, 50.0);
 /// Average vertex (head top) to pupil height of adults, metres (≈ 12 cm in anthropometric
 /// tables); used to place the signer's eyes when only a bounding box is known.
 pub const HEAD_TOP_TO_EYES: f32 = 0.12;
-/// Signer's view: how far below the horizontal the signer looks, towards the hands (30°).
-const SIGNER_VIEW_PITCH: f32 = 30.0 * PI / 180.0;
-/// Signer's view: distance from the eyes to the looked-at point, about a forearm's reach.
-const SIGNER_VIEW_DISTANCE: f32 = 0.45;
+/// Signer's view: the looked-at point relative to the signer's eyes, metres: the centre of
+/// the signing space, 35 cm below the eyes (chest height) and 30 cm in front of them.
+const SIGNER_VIEW_TARGET_FROM_EYES: Vec3 = Vec3::new(0.0, -0.35, 0.30);
+/// Signer's view: the eye swings 26° (0.45 rad) from straight behind towards the signer's
+/// right, so the line of sight passes beside the head, over the right shoulder.
+const SIGNER_VIEW_YAW_FROM_BEHIND: f32 = 0.45;
+/// Signer's view: elevation of the eye above the target (35°), which puts it level with
+/// the top of the head, looking down at the hands as the signer does.
+const SIGNER_VIEW_PITCH: f32 = 35.0 * PI / 180.0;
+/// Signer's view: orbit distance, metres: 0.75 m puts the eye about 15 cm behind the
+/// back of the head, close enough for the hands to fill the view.
+const SIGNER_VIEW_DISTANCE: f32 = 0.75;
 
 /// A camera that orbits a target point.
 #[derive(Clone, Copy, Debug, PartialEq)]
@@ -59,7 +67,8 @@ pub enum CameraPreset {
     Side,
     /// From above, the signer's front at the bottom of the image.
     Top,
-    /// From the signer's own eyes, looking down at the hands.
+    /// Over the signer's right shoulder, looking where the signer looks: left and right
+    /// as the signer has them.
     SignerView,
 }
 
@@ -102,18 +111,12 @@ impl OrbitCamera {
     /// (width / height).
     pub fn preset(preset: CameraPreset, framing: &Framing, aspect: f32) -> Self {
         if preset == CameraPreset::SignerView {
-            let camera = OrbitCamera {
-                target: Vec3::ZERO,
-                yaw: PI,
+            return OrbitCamera {
+                target: framing.signer_eyes + SIGNER_VIEW_TARGET_FROM_EYES,
+                yaw: PI + SIGNER_VIEW_YAW_FROM_BEHIND,
                 pitch: SIGNER_VIEW_PITCH,
                 distance: SIGNER_VIEW_DISTANCE,
                 vertical_fov: SIGNER_VIEW_VERTICAL_FOV,
-            };
-            // Put the eye at the signer's eyes: the target lies in front of and below them.
-            let offset = camera.eye() - camera.target;
-            return OrbitCamera {
-                target: framing.signer_eyes - offset,
-                ..camera
             };
         }
         let (yaw, pitch) = match preset {
@@ -234,15 +237,33 @@ mod tests {
     }
 
     #[test]
-    fn signer_view_sits_at_the_eyes_and_sees_the_hands() {
+    fn signer_view_looks_over_the_right_shoulder_at_the_hands() {
         let framing = framing();
         let camera = OrbitCamera::preset(CameraPreset::SignerView, &framing, 1.0);
-        assert!(camera.eye().abs_diff_eq(framing.signer_eyes, 1e-5));
-        let hands = framing.signer_eyes + Vec3::new(0.0, -0.35, 0.35);
-        let p = ndc(&camera, hands);
+        let eye = camera.eye();
         assert!(
-            p.x.abs() < 1.0 && p.y.abs() < 1.0 && (0.0..1.0).contains(&p.z),
-            "{p}"
+            eye.z < framing.signer_eyes.z - 0.1,
+            "behind the head: {eye}"
+        );
+        assert!(
+            eye.x < framing.signer_eyes.x - 0.1,
+            "to the signer's right: {eye}"
+        );
+        assert!(eye.y > framing.signer_eyes.y, "above the eyes: {eye}");
+        // Hands in front of the chest are in view, the right hand on the right of the image
+        // as the signer sees it (+X is the signer's left).
+        let right_hand = framing.signer_eyes + Vec3::new(-0.15, -0.35, 0.35);
+        let left_hand = framing.signer_eyes + Vec3::new(0.15, -0.35, 0.35);
+        let (r, l) = (ndc(&camera, right_hand), ndc(&camera, left_hand));
+        for p in [r, l] {
+            assert!(
+                p.x.abs() < 1.0 && p.y.abs() < 1.0 && (0.0..1.0).contains(&p.z),
+                "{p}"
+            );
+        }
+        assert!(
+            r.x > l.x,
+            "the signer's right hand is on the right, as the signer sees it"
         );
     }
 

@@ -2,11 +2,13 @@
 //!
 //! It owns headless device creation ([`gpu`]), offscreen render targets with readback
 //! ([`target`]), a plain input description ([`scene`]: shapes and overlays, independent of
-//! the avatar types), the orbit camera ([`camera`]), lighting ([`lighting`]) and the
-//! [`SceneRenderer`] that draws a scene into a target. Nothing here knows about egui: the
+//! the avatar types), the one mapping from an avatar pose to a scene ([`avatar_scene`]),
+//! the orbit camera ([`camera`]), lighting ([`lighting`]) and the [`SceneRenderer`] that
+//! draws a scene into a target. Nothing here knows about egui: the
 //! editor shows [`OffscreenTarget::colour_view`] with `register_native_texture`.
 //! `docs/rendering.md` describes the pipeline, the colour handling and lavapipe.
 
+pub mod avatar_scene;
 pub mod camera;
 pub mod colour;
 mod error;
@@ -20,7 +22,8 @@ mod renderer;
 pub mod scene;
 pub mod target;
 
-pub use camera::{CameraPreset, OrbitCamera};
+pub use avatar_scene::scene_from_pose;
+pub use camera::{CameraPreset, Framing, OrbitCamera};
 pub use colour::Colour;
 pub use error::RenderError;
 pub use gpu::Gpu;

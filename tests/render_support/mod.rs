@@ -34,9 +34,3 @@ pub fn pixel_of(camera: &OrbitCamera, width: u32, height: u32, point: Vec3) -> (
         y.clamp(0.0, height as f32 - 1.0) as u32,
     )
 }
-
-/// Perceived brightness of an sRGB pixel (Rec. 601 weights), 0..255.
-pub fn luma(pixel: &image::Rgba<u8>) -> f32 {
-    let [r, g, b, _] = pixel.0;
-    0.299 * r as f32 + 0.587 * g as f32 + 0.114 * b as f32
-}
