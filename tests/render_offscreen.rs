@@ -493,3 +493,78 @@ fn a_tapered_capsule_narrows_towards_its_thin_end() {
     assert!((thick - 0.24).abs() < 0.03, "thick end {thick} m across");
     assert!((thin - 0.08).abs() < 0.03, "thin end {thin} m across");
 }
+
+#[test]
+fn a_renderer_draws_into_its_own_targets_and_refuses_others() {
+    // The editor's path: its own device, a SceneRenderer and targets it re-renders into.
+    let gpu = match signloom::render::Gpu::headless() {
+        Ok(gpu) => gpu,
+        Err(error) => {
+            assert!(render_support::renderer().is_none(), "{error}");
+            return;
+        }
+    };
+    let mut scene_renderer = signloom::render::SceneRenderer::new(&gpu.device, gpu.sample_count());
+    let target = scene_renderer.create_target(&gpu.device, 64, 48).unwrap();
+    let scene = Scene {
+        shapes: vec![Shape::sphere(Vec3::ZERO, 0.5, RED)],
+        overlays: vec![],
+    };
+    let style = RenderStyle::default();
+    scene_renderer
+        .render(
+            &gpu.device,
+            &gpu.queue,
+            &target,
+            &scene,
+            &front_camera(),
+            &style,
+        )
+        .unwrap();
+    let image = target.read_rgba(&gpu.device, &gpu.queue).unwrap();
+    assert!(is_red(image.get_pixel(32, 24)));
+    assert_eq!(
+        target.colour_texture().format(),
+        wgpu::TextureFormat::Rgba8Unorm
+    );
+    assert!(
+        target
+            .colour_texture()
+            .usage()
+            .contains(wgpu::TextureUsages::TEXTURE_BINDING)
+    );
+
+    // Re-rendering an empty scene into the same target clears it.
+    scene_renderer
+        .render(
+            &gpu.device,
+            &gpu.queue,
+            &target,
+            &Scene::new(),
+            &front_camera(),
+            &style,
+        )
+        .unwrap();
+    let cleared = target.read_rgba(&gpu.device, &gpu.queue).unwrap();
+    assert_eq!(
+        cleared.get_pixel(32, 24).0[..3],
+        style.background.to_srgb8()
+    );
+
+    // A target without multisampling does not fit a multisampling renderer.
+    if gpu.sample_count() > 1 {
+        let foreign = signloom::render::OffscreenTarget::new(&gpu.device, 64, 48, 1).unwrap();
+        let result = scene_renderer.render(
+            &gpu.device,
+            &gpu.queue,
+            &foreign,
+            &scene,
+            &front_camera(),
+            &style,
+        );
+        assert!(
+            matches!(result, Err(RenderError::SampleCountMismatch { .. })),
+            "{result:?}"
+        );
+    }
+}
