@@ -19,18 +19,17 @@ const HEIGHT: u32 = 800;
 const PATH_SEGMENTS: usize = 30;
 
 fn frame_time(c: &mut Criterion) {
-    let mut renderer = match HeadlessRenderer::new() {
-        Ok(renderer) => renderer,
-        Err(error) => {
+    let renderers = match (
+        HeadlessRenderer::new(),
+        HeadlessRenderer::without_multisampling(),
+    ) {
+        (Ok(multisampled), Ok(single)) => [multisampled, single],
+        (Err(error), _) | (_, Err(error)) => {
             eprintln!("render bench skipped: {error}");
             return;
         }
     };
-    eprintln!(
-        "adapter: {}, {} samples per pixel",
-        renderer.gpu().adapter_summary(),
-        renderer.gpu().sample_count()
-    );
+    eprintln!("adapter: {}", renderers[0].gpu().adapter_summary());
     let avatar = default_avatar();
     let pose = Pose::rest(&avatar.skeleton);
     let world = avatar.skeleton.forward_kinematics(&pose);
@@ -78,14 +77,20 @@ fn frame_time(c: &mut Criterion) {
     );
     let mut group = c.benchmark_group("render");
     group.throughput(Throughput::Elements(1));
-    group.sample_size(20);
-    group.bench_function("default_avatar_1280x800_with_readback", |b| {
-        b.iter(|| {
-            renderer
-                .render(&scene, &camera, &style, WIDTH, HEIGHT)
-                .expect("renders")
-        })
-    });
+    group.sample_size(10);
+    for mut renderer in renderers {
+        let name = format!(
+            "default_avatar_1280x800_readback_{}x_msaa",
+            renderer.sample_count()
+        );
+        group.bench_function(name, |b| {
+            b.iter(|| {
+                renderer
+                    .render(&scene, &camera, &style, WIDTH, HEIGHT)
+                    .expect("renders")
+            })
+        });
+    }
     group.finish();
 }
 

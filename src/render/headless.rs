@@ -17,15 +17,32 @@ pub struct HeadlessRenderer {
 }
 
 impl HeadlessRenderer {
-    /// Creates the device (see [`Gpu::headless`]) and the renderer.
+    /// Creates the device (see [`Gpu::headless`]) and the renderer, multisampling as much
+    /// as the adapter allows (see [`Gpu::sample_count`]).
     pub fn new() -> Result<Self, RenderError> {
         let gpu = Gpu::headless()?;
-        let renderer = SceneRenderer::new(&gpu.device, gpu.sample_count());
-        Ok(HeadlessRenderer {
+        let sample_count = gpu.sample_count();
+        Ok(Self::on(gpu, sample_count))
+    }
+
+    /// Like [`HeadlessRenderer::new`] but without multisampling: about 4× less fill work
+    /// on a software rasteriser, with jagged silhouettes.
+    pub fn without_multisampling() -> Result<Self, RenderError> {
+        Ok(Self::on(Gpu::headless()?, 1))
+    }
+
+    fn on(gpu: Gpu, sample_count: u32) -> Self {
+        let renderer = SceneRenderer::new(&gpu.device, sample_count);
+        HeadlessRenderer {
             gpu,
             renderer,
             target: None,
-        })
+        }
+    }
+
+    /// Samples per pixel of the images this renderer makes.
+    pub fn sample_count(&self) -> u32 {
+        self.renderer.sample_count()
     }
 
     /// The device in use.
