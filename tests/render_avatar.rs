@@ -177,3 +177,67 @@ fn every_preset_shows_the_avatar() {
         );
     }
 }
+
+#[test]
+fn a_hand_raised_in_front_of_the_chest_hides_the_chest() {
+    let Some(mut renderer) = renderer() else {
+        return;
+    };
+    let avatar = default_avatar();
+    let mut pose = Pose::rest(&avatar.skeleton);
+    // Forearm forward and a little up, fingers curled: a hand in the signing space.
+    let joint = |name: &str| {
+        avatar
+            .skeleton
+            .joint(name)
+            .unwrap_or_else(|| panic!("H-Anim joint {name}"))
+    };
+    pose.set_rotation(joint("r_shoulder"), glam::Quat::from_rotation_z(0.3));
+    pose.set_rotation(joint("r_elbow"), glam::Quat::from_rotation_x(-1.7));
+    for digit in 2..=5 {
+        for stem in [
+            "metacarpophalangeal",
+            "carpal_proximal_interphalangeal",
+            "carpal_distal_interphalangeal",
+        ] {
+            pose.set_rotation(
+                joint(&format!("r_{stem}_{digit}")),
+                glam::Quat::from_rotation_x(0.6),
+            );
+        }
+    }
+    let world = avatar.skeleton.forward_kinematics(&pose);
+    let scene = scene_from_pose(&avatar, &pose);
+    let framing = framing(&avatar, &world, &scene).unwrap();
+    let camera = OrbitCamera::preset(CameraPreset::Front, &framing, WIDTH as f32 / HEIGHT as f32);
+    let mut bodies_only = scene.clone();
+    bodies_only.overlays.clear();
+    let image = renderer
+        .render(
+            &bodies_only,
+            &camera,
+            &RenderStyle::default(),
+            WIDTH,
+            HEIGHT,
+        )
+        .unwrap();
+    save_if_asked(&image, "avatar-hand-in-front.png");
+    let palm = avatar.site("r_palm").or_else(|| avatar.site("r_hand_palm"));
+    let palm = palm
+        .expect("the default avatar has a right palm site")
+        .world(&world)
+        .0;
+    let chest = avatar.site("chest").unwrap().world(&world).0;
+    assert!(
+        palm.z > chest.z + 0.1,
+        "the pose puts the hand in front of the chest: {palm} {chest}"
+    );
+    let (x, y) = pixel_of(&camera, WIDTH, HEIGHT, palm);
+    let [r, g, b, _] = image.get_pixel(x, y).0;
+    // Skin (warm) in front of the dark blue top.
+    assert!(
+        r as i32 > b as i32 + 30 && r > 100,
+        "at the palm: {:?}",
+        (r, g, b)
+    );
+}
