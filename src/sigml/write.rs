@@ -160,6 +160,14 @@ mod tests {
     }
 
     #[test]
+    fn empty_nonmanual_and_collection_root_are_written_back() {
+        let source = "<?xml version=\"1.0\" encoding=\"UTF-8\"?>\n<sigml_collection language=\"lsf\" count=\"1\">\n  <hns_sign gloss=\"\">\n    <hamnosys_nonmanual/>\n    <hamnosys_manual>\n      <hamfist/>\n    </hamnosys_manual>\n  </hns_sign>\n</sigml_collection>\n";
+        let document = read(source).unwrap();
+        assert!(document.signs().all(|sign| sign.diagnostics.is_empty()));
+        assert_eq!(write(&document), source);
+    }
+
+    #[test]
     fn characters_that_are_no_symbol_become_a_comment() {
         let written = write(&document_of([HnsSign::from_text("x", "\u{E001}x")]));
         assert!(
