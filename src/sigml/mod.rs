@@ -13,6 +13,7 @@
 //! SiGML positions agree. See docs/sigml.md for the choices made.
 
 pub mod diagnose;
+pub mod gestural;
 pub mod model;
 pub mod names;
 pub mod nonmanual;
