@@ -288,9 +288,8 @@ fn read_manual(manual: &Element, diagnostics: &mut Vec<SigmlDiagnostic>) -> Vec<
                     Diagnostic::warning(
                         span,
                         format!(
-                            "<{}/> is {note} for <{}/>; it is accepted and written as <{}/>",
+                            "<{}/> ({note}) is accepted and written as <{}/>",
                             child.name,
-                            symbol.name,
                             names::written_name(symbol)
                         ),
                     ),

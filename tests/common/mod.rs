@@ -64,13 +64,12 @@ pub fn sigml(units: &[String]) -> String {
     )
 }
 
-/// The element names of a PUA string, as the symbol table spells them.
+/// The element names of a PUA string, as signloom writes them (`hamUpperarm`).
 pub fn element_names(text: &str) -> Vec<&'static str> {
     text.chars()
         .map(|c| {
-            signloom::notation::symbols::by_char(c)
-                .expect("a HamNoSys symbol")
-                .name
+            let symbol = signloom::notation::symbols::by_char(c).expect("a HamNoSys symbol");
+            signloom::sigml::names::written_name(symbol)
         })
         .collect()
 }
