@@ -187,8 +187,10 @@ fn malformed_xml_is_located_and_the_other_inputs_are_still_checked() {
     let run = signloom_in(dir.path(), &["check", "broken.sigml", "fine.txt"], "");
     assert_eq!(run.code, Some(1));
     let error = run.stdout.lines().next().unwrap();
-    assert!(error.starts_with("broken.sigml: error:"), "{error}");
-    assert!(error.contains("line 4, column 3"), "{error}");
+    assert!(
+        error.starts_with("broken.sigml:4:3: error: not well-formed XML:"),
+        "{error}"
+    );
     assert!(
         error.contains("</hns_sign>") && error.contains("<hamnosys_manual>"),
         "{error}"
@@ -212,7 +214,11 @@ fn malformed_xml_is_located_and_the_other_inputs_are_still_checked() {
         1,
         "stdout stays one object per sign"
     );
-    assert!(json.stderr.contains("line 4, column 3"), "{}", json.stderr);
+    assert!(
+        json.stderr.contains("broken.sigml:4:3: error:"),
+        "{}",
+        json.stderr
+    );
 }
 
 #[test]

@@ -163,5 +163,5 @@ fn malformed_input_is_exit_one_with_a_location() {
         "<sigml>\n<hns_sign gloss=\"a>\n</sigml>",
     );
     assert_eq!(run.code, Some(1));
-    assert!(run.stderr.contains("line 2"), "{}", run.stderr);
+    assert!(run.stderr.starts_with("-:2:"), "{}", run.stderr);
 }

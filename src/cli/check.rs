@@ -93,7 +93,12 @@ fn check_input(
         Ok(document) => document,
         Err(error) => {
             summary.unreadable += 1;
-            let line = format!("{}: error: {error}", input.name);
+            let line = format!(
+                "{}:{}: error: {}",
+                input.name,
+                error.position(),
+                error.message()
+            );
             match format {
                 Format::Text => {
                     out.push_str(&line);

@@ -45,7 +45,12 @@ pub fn run(args: &ConvertArgs) -> anyhow::Result<Status> {
     let document = match input.document {
         Ok(document) => document,
         Err(error) => {
-            eprintln!("{}: error: {error}", input.name);
+            eprintln!(
+                "{}:{}: error: {}",
+                input.name,
+                error.position(),
+                error.message()
+            );
             return Ok(Status::InputErrors);
         }
     };

@@ -34,6 +34,26 @@ pub enum SigmlError {
     },
 }
 
+impl SigmlError {
+    /// Where the problem is.
+    pub fn position(&self) -> Position {
+        match self {
+            SigmlError::Xml(error) => error.position,
+            SigmlError::NotSigml { position, .. } => *position,
+        }
+    }
+
+    /// What is wrong, without the position (for `FILE:LINE:COLUMN: error: …` lines).
+    pub fn message(&self) -> String {
+        match self {
+            SigmlError::Xml(error) => format!("not well-formed XML: {}", error.message),
+            SigmlError::NotSigml { root, .. } => {
+                format!("the root element is <{root}>, not <sigml> or <sigml_collection>")
+            }
+        }
+    }
+}
+
 /// Reads a SiGML document from its text.
 pub fn read(source: &str) -> Result<SigmlDocument, SigmlError> {
     from_tree(tree::read(source)?)
@@ -523,7 +543,10 @@ mod tests {
 
     #[test]
     fn a_root_that_is_not_sigml_is_an_error_and_a_bare_sign_is_read() {
-        assert!(matches!(read("<html/>"), Err(SigmlError::NotSigml { .. })));
+        let error = read("\n <html/>").unwrap_err();
+        assert!(matches!(error, SigmlError::NotSigml { .. }));
+        assert_eq!(error.position(), Position { line: 2, column: 2 });
+        assert!(error.message().contains("<html>"));
         let document =
             read("<hns_sign gloss=\"x\"><hamnosys_manual><hamfist/></hamnosys_manual></hns_sign>")
                 .unwrap();
