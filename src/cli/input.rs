@@ -6,13 +6,9 @@
 use anyhow::{Context, bail};
 use signloom::sigml::{self, SigmlDocument, SigmlError};
 use std::io::Read;
-use std::path::Path;
 
 /// The argument that means standard input (and, for OUTPUT, standard output).
 pub const STDIO: &str = "-";
-
-/// File extensions that are SiGML whatever the content looks like.
-const SIGML_EXTENSIONS: &[&str] = &["sigml", "xml"];
 
 /// One INPUT, read.
 pub struct Input {
@@ -42,37 +38,11 @@ pub fn read_input(name: &str) -> anyhow::Result<Input> {
     let Ok(source) = String::from_utf8(bytes) else {
         bail!("{name} is not UTF-8 text (SiGML and HamNoSys text files are UTF-8)");
     };
-    let document = if is_sigml(name, &source) {
-        sigml::read(&source)
-    } else {
-        let mut document = SigmlDocument::new();
-        document.items = sigml::text::read(&source)
-            .into_iter()
-            .map(sigml::Item::Sign)
-            .collect();
-        Ok(document)
-    };
+    let document = sigml::input::read_signs(name, &source);
     Ok(Input {
         name: name.to_string(),
         document,
     })
-}
-
-/// SiGML by extension, otherwise by content: XML starts with `<`, a HamNoSys line never does.
-fn is_sigml(name: &str, source: &str) -> bool {
-    let by_extension = Path::new(name)
-        .extension()
-        .and_then(|extension| extension.to_str())
-        .is_some_and(|extension| {
-            SIGML_EXTENSIONS
-                .iter()
-                .any(|known| extension.eq_ignore_ascii_case(known))
-        });
-    by_extension
-        || source
-            .trim_start_matches('\u{FEFF}')
-            .trim_start()
-            .starts_with('<')
 }
 
 /// Writes OUTPUT (`-`: standard output).

@@ -7,6 +7,7 @@
 //!   [`write`](mod@write) writes it canonically, with symbol names as CWASA accepts them
 //!   ([`names`]).
 //! * [`diagnose`](mod@diagnose): a sign's reading and parsing diagnostics, merged.
+//! * [`input`]: one file's signs, SiGML or text list, told apart by name and content.
 //! * [`text`]: the `gloss<TAB>hamnosys` line format, read into the same model.
 //!
 //! Symbol positions are element positions inside `hamnosys_manual`, so notation spans and
@@ -14,6 +15,7 @@
 
 pub mod diagnose;
 pub mod gestural;
+pub mod input;
 pub mod model;
 pub mod names;
 pub mod nonmanual;
