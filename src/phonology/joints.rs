@@ -130,24 +130,46 @@ impl<const N: usize> fmt::Display for JointCode<N> {
     }
 }
 
+/// `bent`: bent at the base joint only (HamNoSys `hamfingerstraightmod`, §1.2).
+pub const BENT: BendCode = BendCode::from_units([4, 0, 0]);
+/// `round`: all joints half bent (`hamfingerbendmod`).
+pub const ROUND: BendCode = BendCode::from_units([2, 2, 2]);
+/// `hooked`: base straight, the other two joints bent (`hamfingerhookmod`).
+pub const HOOKED: BendCode = BendCode::from_units([0, 4, 4]);
+/// `dblbent`: base and middle joints bent (`hamdoublebent`).
+pub const DOUBLE_BENT: BendCode = BendCode::from_units([4, 4, 0]);
+/// `dblhooked`: all joints bent (`hamdoublehooked`).
+pub const DOUBLE_HOOKED: BendCode = BendCode::from_units([4, 4, 4]);
+/// `halfbent`: base joint half bent.
+pub const HALF_BENT: BendCode = BendCode::from_units([2, 0, 0]);
+
 /// The named finger bends of gestural SiGML (hamnosys-spec.md §3.4 and §1.2: HamNoSys
 /// `hamfingerstraightmod` → `bent`, `hamfingerbendmod` → `round`, `hamfingerhookmod` → `hooked`,
 /// `hamdoublebent` → `dblbent`, `hamdoublehooked` → `dblhooked`).
 pub const BEND_NAMES: &[(&str, BendCode)] = &[
-    ("bent", BendCode::from_units([4, 0, 0])),
-    ("round", BendCode::from_units([2, 2, 2])),
-    ("hooked", BendCode::from_units([0, 4, 4])),
-    ("dblbent", BendCode::from_units([4, 4, 0])),
-    ("dblhooked", BendCode::from_units([4, 4, 4])),
-    ("halfbent", BendCode::from_units([2, 0, 0])),
+    ("bent", BENT),
+    ("round", ROUND),
+    ("hooked", HOOKED),
+    ("dblbent", DOUBLE_BENT),
+    ("dblhooked", DOUBLE_HOOKED),
+    ("halfbent", HALF_BENT),
 ];
+
+/// `out`: thumb spread out from the hand (`hamthumboutmod`).
+pub const THUMB_OUT: ThumbCode = ThumbCode::from_units([4, 0]);
+/// `halfout`: thumb half spread.
+pub const THUMB_HALF_OUT: ThumbCode = ThumbCode::from_units([2, 0]);
+/// `across`: thumb across the palm (`hamthumbacrossmod`).
+pub const THUMB_ACROSS: ThumbCode = ThumbCode::from_units([2, 4]);
+/// `opposed`: thumb opposed to the fingers (`hamthumbopenmod`).
+pub const THUMB_OPPOSED: ThumbCode = ThumbCode::from_units([4, 4]);
 
 /// The named thumb positions of gestural SiGML (hamnosys-spec.md §3.4).
 pub const THUMB_NAMES: &[(&str, ThumbCode)] = &[
-    ("out", ThumbCode::from_units([4, 0])),
-    ("halfout", ThumbCode::from_units([2, 0])),
-    ("across", ThumbCode::from_units([2, 4])),
-    ("opposed", ThumbCode::from_units([4, 4])),
+    ("out", THUMB_OUT),
+    ("halfout", THUMB_HALF_OUT),
+    ("across", THUMB_ACROSS),
+    ("opposed", THUMB_OPPOSED),
 ];
 
 #[cfg(test)]

@@ -5,6 +5,7 @@
 //! non-manual tiers. The synthesis reads it; the gestural SiGML reader/writer
 //! (`sigml::gestural`) converts it to and from XML.
 
+pub mod defaults;
 pub mod direction;
 pub mod hand;
 pub mod joints;

@@ -12,7 +12,10 @@ use crate::phonology::direction::Direction;
 use crate::phonology::hand::{
     CeeOpening, Digits, FingerPart, HandConfig, HandConfigStep, Handshape, ThumbBetween,
 };
-use crate::phonology::joints::{BEND_NAMES, BendCode, THUMB_NAMES, ThumbCode};
+use crate::phonology::joints::{
+    BENT, BendCode, DOUBLE_BENT, DOUBLE_HOOKED, HOOKED, ROUND, THUMB_ACROSS, THUMB_OPPOSED,
+    THUMB_OUT, ThumbCode,
+};
 use crate::phonology::location::{BodyArmLocation, BodySite, Location};
 use crate::phonology::posture::Posture;
 
@@ -273,36 +276,23 @@ pub(super) fn handshape(form: HandshapeForm) -> Handshape {
 
 /// Thumb modifier → `thumbpos` (out, across, and thumb-open → opposed).
 pub(super) fn thumb_code(position: ThumbPosition) -> ThumbCode {
-    let name = match position {
-        ThumbPosition::Out => "out",
-        ThumbPosition::Across => "across",
-        ThumbPosition::Open => "opposed",
-    };
-    named(THUMB_NAMES, name)
+    match position {
+        ThumbPosition::Out => THUMB_OUT,
+        ThumbPosition::Across => THUMB_ACROSS,
+        ThumbPosition::Open => THUMB_OPPOSED,
+    }
 }
 
 /// Bending modifier → joint code, by the names of §1.2 (straight → bent = 400, bend → round,
 /// hook → hooked, doublebent → dblbent, doublehooked → dblhooked).
 pub(super) fn bend_code(bending: Bending) -> BendCode {
-    let name = match bending {
-        Bending::Straight => "bent",
-        Bending::Bend => "round",
-        Bending::Hook => "hooked",
-        Bending::DoubleBent => "dblbent",
-        Bending::DoubleHooked => "dblhooked",
-    };
-    named(BEND_NAMES, name)
-}
-
-fn named<const N: usize>(
-    table: &[(&str, crate::phonology::joints::JointCode<N>)],
-    name: &str,
-) -> crate::phonology::joints::JointCode<N> {
-    table
-        .iter()
-        .find(|(entry, _)| *entry == name)
-        .map(|(_, code)| *code)
-        .unwrap_or(crate::phonology::joints::JointCode::from_units([0; N]))
+    match bending {
+        Bending::Straight => BENT,
+        Bending::Bend => ROUND,
+        Bending::Hook => HOOKED,
+        Bending::DoubleBent => DOUBLE_BENT,
+        Bending::DoubleHooked => DOUBLE_HOOKED,
+    }
 }
 
 /// Finger part symbol → the model's finger part.

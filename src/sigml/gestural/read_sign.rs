@@ -140,7 +140,7 @@ fn read_manual(element: &Element, report: &mut Report) -> Manual {
                 IssueKind::UnexpectedElement,
                 child.position,
                 format!(
-                    "<{name}> comes after the motions have started; read as part of the initial posture"
+                    "<{name}> is out of the DTD's order (non-manual configurations, posture, motions); read as if in order"
                 ),
             );
         } else {
