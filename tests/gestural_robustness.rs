@@ -63,7 +63,7 @@ fn mutate(element: &mut Element, target: &mut usize, choice: u8, pick: usize) {
                     name: "mystery".into(),
                     value: ODD_VALUES[pick % ODD_VALUES.len()].into(),
                 });
-                if pick % 3 == 0 {
+                if pick.is_multiple_of(3) {
                     element.name =
                         ["nomotion", "handconfig", "par_motion", "bogus"][pick % 4].into();
                 }
