@@ -6,6 +6,7 @@ use quick_xml::XmlVersion;
 use quick_xml::escape::resolve_predefined_entity;
 use quick_xml::events::{BytesStart, Event};
 use quick_xml::reader::Reader;
+use std::cell::Cell;
 
 /// Reads an XML document. See the module documentation for what is kept and what is an error.
 pub fn read(source: &str) -> Result<Document, XmlError> {
@@ -16,6 +17,10 @@ pub fn read(source: &str) -> Result<Document, XmlError> {
 struct LineIndex<'a> {
     source: &'a str,
     line_starts: Vec<usize>,
+    /// The last offset asked for and its position. The reader asks in increasing order, so the
+    /// column of the next offset on the same line is counted from here, not from the line start:
+    /// files without line breaks (the Algerian lexicon is one line) stay linear to read.
+    last: Cell<(usize, Position)>,
 }
 
 impl<'a> LineIndex<'a> {
@@ -25,6 +30,7 @@ impl<'a> LineIndex<'a> {
         LineIndex {
             source,
             line_starts,
+            last: Cell::new((0, Position { line: 1, column: 1 })),
         }
     }
 
@@ -35,8 +41,16 @@ impl<'a> LineIndex<'a> {
         }
         let line = self.line_starts.partition_point(|&start| start <= offset);
         let line_start = self.line_starts[line - 1];
-        let column = self.source[line_start..offset].chars().count() + 1;
-        Position { line, column }
+        let (last_offset, last_position) = self.last.get();
+        let (from, column_there) = if last_position.line == line && last_offset <= offset {
+            (last_offset, last_position.column)
+        } else {
+            (line_start, 1)
+        };
+        let column = column_there + self.source[from..offset].chars().count();
+        let position = Position { line, column };
+        self.last.set((offset, position));
+        position
     }
 }
 
@@ -409,6 +423,25 @@ mod tests {
         assert_eq!(document.after_root.len(), 1);
         assert_eq!(document.root.children.len(), 3);
         assert_eq!(document.root.elements().count(), 1);
+    }
+
+    #[test]
+    fn positions_on_one_long_line_and_after_going_back() {
+        let source = format!("<a>{}</a>", "<bé/>".repeat(1000));
+        let document = read(&source).unwrap();
+        let last = document.root.elements().last().unwrap();
+        assert_eq!(
+            last.position,
+            Position {
+                line: 1,
+                column: 4 + 5 * 999
+            }
+        );
+        let index = LineIndex::new("ab\ncdé\nf");
+        assert_eq!(index.position(8), Position { line: 3, column: 1 });
+        assert_eq!(index.position(9), Position { line: 3, column: 2 });
+        assert_eq!(index.position(5), Position { line: 2, column: 3 });
+        assert_eq!(index.position(0), Position { line: 1, column: 1 });
     }
 
     #[test]
