@@ -9,28 +9,13 @@ use super::IncomingSign;
 use crate::lexicon::entry::{EntryData, Source, StoredDiagnostic};
 use crate::sigml::{self, SigmlDiagnostic, Sign, SignBody, tree};
 
-/// File extensions that are SiGML whatever the content looks like (as for every command).
-const SIGML_EXTENSIONS: &[&str] = &["sigml", "xml"];
-
-/// The signs of one file's text: SiGML when the file is named `.sigml`/`.xml` or its text
-/// starts with `<` (after a byte-order mark and white space), the text sign list otherwise.
-/// `Err` (with a located reason) when the file cannot be read as SiGML at all.
+/// The signs of one file's text, read by `sigml::input` (which decides, for every reader of
+/// sign files alike, whether it is SiGML or a text sign list). `Err` (with a located reason)
+/// when the file cannot be read as SiGML at all.
 pub fn read_source(file: &str, text: &str) -> Result<Vec<IncomingSign>, String> {
     let body = text.strip_prefix('\u{FEFF}').unwrap_or(text);
-    let named_sigml = std::path::Path::new(file)
-        .extension()
-        .and_then(|extension| extension.to_str())
-        .is_some_and(|extension| {
-            SIGML_EXTENSIONS
-                .iter()
-                .any(|known| extension.eq_ignore_ascii_case(known))
-        });
-    let signs: Vec<Sign> = if named_sigml || body.trim_start().starts_with('<') {
-        let document = sigml::read(body).map_err(|error| error.to_string())?;
-        document.signs().cloned().collect()
-    } else {
-        sigml::text::read(body)
-    };
+    let document = sigml::input::read_signs(file, body).map_err(|error| error.to_string())?;
+    let signs: Vec<Sign> = document.signs().cloned().collect();
     let count = signs.len();
     Ok(signs
         .iter()
