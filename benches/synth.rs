@@ -26,7 +26,7 @@ fn right_arm() -> ArmRig {
             forearm: elbow.distance(wrist),
         },
         rest: RestArm::from_joint_centres(shoulder, elbow, wrist, &body),
-        hand_rest: HandRestAxes::hanging(Side::Right),
+        hand_rest: HandRestAxes::along_forearm(Side::Right, elbow, wrist),
         body,
         midline: Vec3::new(0.0, 1.45, -0.03),
         upper_arm_radius: 0.045,

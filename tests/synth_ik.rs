@@ -28,7 +28,7 @@ fn rig(side: Side) -> ArmRig {
             forearm: elbow.distance(wrist),
         },
         rest: RestArm::from_joint_centres(shoulder, elbow, wrist, &body),
-        hand_rest: HandRestAxes::hanging(side),
+        hand_rest: HandRestAxes::along_forearm(side, elbow, wrist),
         body,
         midline: Vec3::new(0.0, 1.45, -0.03),
         upper_arm_radius: 0.045,

@@ -3,12 +3,15 @@
 //! This module owns the kernels the performer is built from, each a pure function or a small
 //! state machine over glam types: the damped joint [`controller`], the ball-joint
 //! [`rotation`] channel, [`time_course`]s, the [`arm`] IK (two-bone with swivel, clavicle,
-//! wrist split, joint limits) and [`handshape`] joint angles from the HamNoSys tables and the
+//! wrist split, joint limits), [`rig`] (the avatar seen by the kernels), [`posture`] (a solved
+//! arm and hand written into the avatar's pose) and [`handshape`] joint angles from the HamNoSys tables and the
 //! hand's geometry.
 
 pub mod arm;
 pub mod controller;
 pub mod handshape;
+pub mod posture;
+pub mod rig;
 pub mod rotation;
 pub mod side;
 pub mod time_course;
@@ -17,5 +20,5 @@ pub use controller::{
     ControllerError, ControllerParams, ScalarState, StepCoefficients, VectorState,
 };
 pub use rotation::RotationChannel;
-pub use side::Side;
+pub use side::{MirrorFromRight, Side};
 pub use time_course::{Kinematics, QuinticCourse, TimeCourseError};

@@ -8,7 +8,9 @@ use glam::{Quat, Vec3};
 use super::limits::{FOREARM_PRONATION, WRIST_DEVIATION, WRIST_FLEXION};
 use crate::synth::Side;
 
-/// The hand's rest axes (world), for measuring flexion and deviation.
+/// The hand's rest axes (world), for measuring flexion and deviation. `distal` is also the
+/// axis the forearm twists about, so it must be the rest forearm's axis
+/// ([`HandRestAxes::along_forearm`]).
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub struct HandRestAxes {
     /// Wrist → fingers at rest (the forearm axis; H-Anim: −Y).
@@ -18,11 +20,15 @@ pub struct HandRestAxes {
 }
 
 impl HandRestAxes {
-    /// The H-Anim default rest hand on `side`: fingers down, palm toward the thigh.
-    pub fn hanging(side: Side) -> Self {
+    /// The rest hand of an arm whose rest elbow and wrist centres are given: distal along the
+    /// rest forearm (the forearm twists about its own axis, so the twist axis must be the
+    /// forearm's, or the twist would swing the wrist), palm toward the midline.
+    pub fn along_forearm(side: Side, elbow: Vec3, wrist: Vec3) -> Self {
+        let distal = (wrist - elbow).normalize_or(Vec3::NEG_Y);
+        let medial = Vec3::X * -side.sign();
         HandRestAxes {
-            distal: Vec3::NEG_Y,
-            palmar: Vec3::X * -side.sign(),
+            distal,
+            palmar: (medial - distal * medial.dot(distal)).normalize_or(medial),
         }
     }
 

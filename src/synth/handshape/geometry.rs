@@ -2,7 +2,7 @@
 //!
 //! Positions are relative to the wrist centre in the **right** hand's rest frame (H-Anim
 //! axes: −Y distal, +X palmar, +Z radial/thumb side). The left hand is the mirror image
-//! (`Side::from_right`). The avatar fills this from its own rest joint centres.
+//! (`MirrorFromRight::mirror_right`). The avatar fills this from its own rest joint centres.
 
 use glam::{Quat, Vec3};
 use thiserror::Error;

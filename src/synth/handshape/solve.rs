@@ -11,6 +11,7 @@ use super::tables::{
     opposing_fingers, selected_fingers, thumb_angles_deg,
 };
 use crate::synth::Side;
+use crate::synth::side::MirrorFromRight;
 
 /// A contact is solved when thumb tip and target differ by less than this (m): 0.05 mm,
 /// twenty times inside the 1 mm the tests demand.
@@ -120,17 +121,17 @@ impl HandPose {
         for (i, f) in self.fingers.iter().enumerate() {
             out[3 + 4 * i..7 + 4 * i].copy_from_slice(&f.local_rotations());
         }
-        out.map(|q| side.rotation_from_right(q))
+        out.map(|q| side.mirror_right_rotation(q))
     }
 
     /// Fingertip positions (thumb, index … little) relative to the wrist, in the rest frame
     /// of a hand on `side`.
     pub fn tips(&self, geometry: &HandGeometry, side: Side) -> [Vec3; 5] {
         let thumb = thumb_positions(&geometry.thumb, &self.thumb.local_rotations())[2];
-        let mut tips = [side.from_right(thumb); 5];
+        let mut tips = [side.mirror_right(thumb); 5];
         for (i, f) in self.fingers.iter().enumerate() {
             tips[i + 1] =
-                side.from_right(finger_positions(&geometry.fingers[i], &f.local_rotations())[3]);
+                side.mirror_right(finger_positions(&geometry.fingers[i], &f.local_rotations())[3]);
         }
         tips
     }

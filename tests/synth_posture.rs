@@ -1,0 +1,132 @@
+//! Postures on the real avatars: the kernels fed from the avatar model, checked with the
+//! avatar's own forward kinematics and body geometry.
+
+use glam::{Quat, Vec3};
+use signloom::avatar::{Avatar, AvatarLibrary, Pose};
+use signloom::synth::Side;
+use signloom::synth::handshape::{BaseForm, HandshapeSpec, solve_handshape};
+use signloom::synth::posture::{fingertip, place_hand_point, write_arm};
+use signloom::synth::rig::{arm_environment, arm_rig, hand_geometry};
+
+fn avatars() -> Vec<Avatar> {
+    let library = AvatarLibrary::standard();
+    ["default", "compact"]
+        .iter()
+        .map(|name| library.load(Some(name)).expect("built-in avatar").1.avatar)
+        .collect()
+}
+
+/// Pose `side`'s index finger (finger2 handshape) so its tip is on `site`, fingers pointing up
+/// and palm facing the body's midline, then return the pose and the fingertip's distance from
+/// the site according to the avatar's own FK.
+fn touch(avatar: &Avatar, side: Side, site: &str, hand_rotation: Quat) -> (Pose, f32, bool) {
+    let rig = arm_rig(avatar, side).unwrap();
+    let env = arm_environment(avatar);
+    let geometry = hand_geometry(avatar, side).unwrap();
+    let hand = solve_handshape(&HandshapeSpec::base(BaseForm::Finger2), &geometry).unwrap();
+    let tip = fingertip(&hand, &geometry, side, 2);
+    let target = avatar
+        .site(site)
+        .expect("site")
+        .rest_position(&avatar.skeleton);
+    let arm = place_hand_point(&rig, &env, tip, target, hand_rotation);
+    let mut pose = Pose::rest(&avatar.skeleton);
+    write_arm(avatar, side, &arm, &hand, &mut pose).unwrap();
+    let world = avatar.skeleton.forward_kinematics(&pose);
+    let tip_name = format!("{}carpal_distal_phalanx_2_tip", side.prefix());
+    let index = avatar
+        .skeleton
+        .end_sites()
+        .iter()
+        .position(|s| s.name == tip_name)
+        .unwrap();
+    (pose, world.end_sites[index].distance(target), arm.reached())
+}
+
+/// Fingers up (rest fingers point down: a half turn about the forward axis... then palm
+/// toward the midline), expressed per side.
+fn fingers_up(side: Side) -> Quat {
+    // Rotating 150° about the body's forward axis (+Z) lifts the hanging hand up and across
+    // to the front of the face; the sign mirrors per side so both hands swing inward.
+    Quat::from_rotation_z(-side.sign() * 150f32.to_radians())
+        * Quat::from_rotation_y(side.sign() * 0.3)
+}
+
+#[test]
+fn touching_the_nose_brings_the_fingertip_within_a_millimetre_on_both_avatars() {
+    for avatar in avatars() {
+        for side in [Side::Right, Side::Left] {
+            let (_, d, reached) = touch(&avatar, side, "nose", fingers_up(side));
+            assert!(reached, "{} {side:?}: nose out of reach", avatar.name);
+            assert!(
+                d < 1e-3,
+                "{} {side:?}: fingertip {:.2} mm from the nose",
+                avatar.name,
+                d * 1e3
+            );
+        }
+    }
+}
+
+#[test]
+fn reaching_the_opposite_shoulder_keeps_the_elbow_outside_the_chest() {
+    for avatar in avatars() {
+        let chest = avatar.geometry.part("chest").unwrap();
+        let abdomen = avatar.geometry.part("abdomen").unwrap();
+        for side in [Side::Right, Side::Left] {
+            let other = if side == Side::Right {
+                "shoulders_left_at"
+            } else {
+                "shoulders_right_at"
+            };
+            let (pose, d, _) = touch(&avatar, side, other, fingers_up(side));
+            assert!(
+                d < 1e-3,
+                "{} {side:?}: fingertip {:.2} mm off",
+                avatar.name,
+                d * 1e3
+            );
+            let world = avatar.skeleton.forward_kinematics(&pose);
+            let elbow = world.positions[avatar
+                .skeleton
+                .joint(&format!("{}elbow", side.prefix()))
+                .unwrap()
+                .0];
+            // The spine is at rest, so the rest shapes are where the body is.
+            for part in [chest, abdomen] {
+                let gap = avatar.geometry.rest_shape(part).signed_distance(elbow);
+                assert!(
+                    gap > 0.03,
+                    "{} {side:?}: elbow {gap:.3} m from the {} surface",
+                    avatar.name,
+                    part.name
+                );
+            }
+        }
+    }
+}
+
+#[test]
+fn both_hands_on_mirrored_sites_mirror() {
+    let avatar = &avatars()[0];
+    let (right, _, _) = touch(
+        avatar,
+        Side::Right,
+        "nose_right_at",
+        fingers_up(Side::Right),
+    );
+    let (left, _, _) = touch(avatar, Side::Left, "nose_left_at", fingers_up(Side::Left));
+    let wr = avatar.skeleton.forward_kinematics(&right);
+    let wl = avatar.skeleton.forward_kinematics(&left);
+    let at = |w: &signloom::avatar::WorldPose, name: &str| {
+        w.positions[avatar.skeleton.joint(name).unwrap().0]
+    };
+    // Relative to each arm's own shoulder: the default avatar's H-Anim centres are themselves
+    // 12 mm asymmetric (l_shoulder x = 0.2029, r_shoulder x = −0.1907).
+    let re = at(&wr, "r_elbow") - at(&wr, "r_shoulder");
+    let le = at(&wl, "l_elbow") - at(&wl, "l_shoulder");
+    assert!(
+        le.distance(Vec3::new(-re.x, re.y, re.z)) < 0.01,
+        "{le} vs {re}"
+    );
+}
