@@ -6,10 +6,11 @@ use std::hint::black_box;
 use criterion::{Criterion, criterion_group, criterion_main};
 use glam::{Quat, Vec3};
 use signloom::metrics::Capsule;
+use signloom::phonology::Handshape as BaseForm;
 use signloom::synth::arm::{
     ArmEnvironment, ArmLengths, ArmRequest, ArmRig, BodyAxes, HandRestAxes, RestArm, solve_arm,
 };
-use signloom::synth::handshape::{BaseForm, HandGeometry, HandshapeSpec, solve_handshape};
+use signloom::synth::handshape::{HandGeometry, HandshapeSpec, solve_handshape};
 use signloom::synth::{ControllerParams, RotationChannel, Side, VectorState};
 
 fn right_arm() -> ArmRig {

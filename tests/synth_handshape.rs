@@ -2,11 +2,21 @@
 #![allow(clippy::needless_range_loop)] // finger i of the tips array is finger i-1 of the geometry
 
 use glam::Vec3;
+use signloom::phonology::{BEND_NAMES, BendCode, CeeOpening, Handshape as BaseForm, ThumbCode};
 use signloom::synth::Side;
 use signloom::synth::handshape::{
-    BaseForm, BendCode, CeeOpening, HandGeometry, HandPose, HandshapeSpec, ThumbPosition,
-    solve_handshape,
+    BASE_FORMS, HandGeometry, HandPose, HandshapeSpec, solve_handshape,
 };
+
+fn bend(name: &str) -> BendCode {
+    BendCode::parse(name, BEND_NAMES).unwrap()
+}
+
+const OUT: ThumbCode = ThumbCode::from_units([4, 0]);
+const HALF_OUT: ThumbCode = ThumbCode::from_units([2, 0]);
+const ACROSS: ThumbCode = ThumbCode::from_units([2, 4]);
+const OPPOSED: ThumbCode = ThumbCode::from_units([4, 4]);
+const ALONGSIDE: ThumbCode = ThumbCode::from_units([0, 0]);
 
 fn pose(spec: HandshapeSpec, g: &HandGeometry) -> HandPose {
     solve_handshape(&spec, g).expect("valid handshape")
@@ -66,7 +76,7 @@ fn pinches_bring_thumb_tip_to_finger_tip_within_a_millimetre() {
 fn cee_shapes_open_by_the_notated_gap() {
     let g = HandGeometry::hanim_default();
     let mut gaps = Vec::new();
-    for opening in [CeeOpening::Tight, CeeOpening::Normal, CeeOpening::Slack] {
+    for opening in [Some(CeeOpening::Tight), None, Some(CeeOpening::Slack)] {
         let mut spec = HandshapeSpec::base(BaseForm::Cee12);
         spec.cee_opening = opening;
         let tips = pose(spec, &g).tips(&g, Side::Right);
@@ -128,7 +138,7 @@ fn bending_codes_bend_the_joints_they_name() {
     let g = HandGeometry::hanim_default();
     let with = |code: &str| {
         let mut s = HandshapeSpec::base(BaseForm::Flat);
-        s.bend = Some(BendCode::parse(code).unwrap());
+        s.bend = Some(bend(code));
         pose(s, &g)
     };
     // bent = 400: only the knuckle, fully — the finger points out of the palm.
@@ -150,8 +160,8 @@ fn bending_codes_bend_the_joints_they_name() {
     assert!(round.mcp > 0.0 && round.mcp < dbl.mcp && round.pip < dbl.pip && round.dip < dbl.dip);
     // A per-finger bend overrides the main bend for that finger only.
     let mut s = HandshapeSpec::base(BaseForm::Flat);
-    s.bend = Some(BendCode::parse("bent").unwrap());
-    s.digit_bends[2] = Some(BendCode::STRAIGHT);
+    s.bend = Some(bend("bent"));
+    s.digit_bends[2] = Some(BendCode::from_units([0, 0, 0]));
     let p = pose(s, &g);
     assert!(p.fingers[1].mcp == 0.0 && p.fingers[0].mcp > 1.5);
 }
@@ -159,15 +169,15 @@ fn bending_codes_bend_the_joints_they_name() {
 #[test]
 fn thumb_positions_move_the_thumb_tip() {
     let g = HandGeometry::hanim_default();
-    let tip = |t: ThumbPosition| {
+    let tip = |t: ThumbCode| {
         let mut s = HandshapeSpec::base(BaseForm::Flat);
         s.thumb = Some(t);
         pose(s, &g).tips(&g, Side::Right)[0]
     };
-    let out = tip(ThumbPosition::OUT);
-    let across = tip(ThumbPosition::ACROSS);
-    let opposed = tip(ThumbPosition::OPPOSED);
-    let alongside = tip(ThumbPosition::ALONGSIDE);
+    let out = tip(OUT);
+    let across = tip(ACROSS);
+    let opposed = tip(OPPOSED);
+    let alongside = tip(ALONGSIDE);
     // Out sticks furthest to the thumb side; across reaches furthest toward the little finger;
     // opposed stands furthest in front of the palm.
     assert!(out.z > alongside.z && out.z > across.z && out.z > opposed.z);
@@ -180,10 +190,12 @@ fn every_combination_is_finite_mirrored_and_within_finger_limits() {
     let g = HandGeometry::hanim_default();
     let thumbs = [
         None,
-        Some(ThumbPosition::OUT),
-        Some(ThumbPosition::ACROSS),
-        Some(ThumbPosition::OPPOSED),
-        Some(ThumbPosition::HALF_OUT),
+        Some(OUT),
+        Some(ACROSS),
+        Some(OPPOSED),
+        Some(HALF_OUT),
+        // A fractional code as the NGT lexicon writes them.
+        Some(ThumbCode::parse("1.53", &[]).unwrap()),
     ];
     let bends = [
         None,
@@ -193,14 +205,15 @@ fn every_combination_is_finite_mirrored_and_within_finger_limits() {
         Some("dblbent"),
         Some("dblhooked"),
         Some("halfbent"),
+        Some("0.50.50.5"),
     ];
     let mut count = 0;
-    for base in BaseForm::ALL {
+    for base in BASE_FORMS {
         for thumb in thumbs {
             for bend in bends {
                 let mut s = HandshapeSpec::base(base);
                 s.thumb = thumb;
-                s.bend = bend.map(|b| BendCode::parse(b).unwrap());
+                s.bend = bend.map(|b| BendCode::parse(b, BEND_NAMES).unwrap());
                 let p = pose(s, &g);
                 let right = p.tips(&g, Side::Right);
                 let left = p.tips(&g, Side::Left);
@@ -222,22 +235,16 @@ fn every_combination_is_finite_mirrored_and_within_finger_limits() {
             }
         }
     }
-    assert_eq!(count, 12 * 5 * 7);
+    assert_eq!(count, 12 * 6 * 8);
 }
 
 #[test]
 fn bad_values_are_refused() {
     let g = HandGeometry::hanim_default();
     let mut s = HandshapeSpec::base(BaseForm::Flat);
-    s.splay = Some(3);
+    s.splay = Some(3.0);
     assert!(solve_handshape(&s, &g).is_err());
-    let mut s = HandshapeSpec::base(BaseForm::Flat);
-    s.bend = Some(BendCode {
-        base: 7,
-        middle: 0,
-        end: 0,
-    });
-    assert!(solve_handshape(&s, &g).is_err());
+    assert!(solve_handshape(&HandshapeSpec::base(BaseForm::Nondominant), &g).is_err());
     let mut broken = g;
     broken.fingers[0].tip = broken.fingers[0].dip;
     assert!(solve_handshape(&HandshapeSpec::base(BaseForm::Fist), &broken).is_err());

@@ -3,8 +3,9 @@
 
 use glam::{Quat, Vec3};
 use signloom::avatar::{Avatar, AvatarLibrary, Pose};
+use signloom::phonology::Handshape as BaseForm;
 use signloom::synth::Side;
-use signloom::synth::handshape::{BaseForm, HandshapeSpec, solve_handshape};
+use signloom::synth::handshape::{HandshapeSpec, solve_handshape};
 use signloom::synth::posture::{fingertip, place_hand_point, write_arm};
 use signloom::synth::rig::{arm_environment, arm_rig, hand_geometry};
 

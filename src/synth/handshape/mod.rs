@@ -4,7 +4,7 @@
 //! is a row in a small table of per-joint angles ([`tables`]); the pose is assembled from
 //! those rows ([`solve`]) and, for pinches and cee shapes, the thumb is solved against the
 //! actual hand [`geometry`] so its tip meets (or faces, at the notated gap) the finger tip.
-//! [`spec`] holds the notation side (gestural SiGML names and codes).
+//! [`spec`] gathers the notation side (the phonology's `handconfig`) into one request.
 
 pub mod geometry;
 pub mod solve;
@@ -13,4 +13,4 @@ pub mod tables;
 
 pub use geometry::{DIGIT_JOINTS, FingerGeometry, HandGeometry, HandGeometryError, ThumbGeometry};
 pub use solve::{FingerAngles, HandPose, ThumbAngles, solve_handshape};
-pub use spec::{BaseForm, BendCode, CeeOpening, HandshapeError, HandshapeSpec, ThumbPosition};
+pub use spec::{BASE_FORMS, HandshapeError, HandshapeSpec};

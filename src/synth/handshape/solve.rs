@@ -4,12 +4,13 @@
 use glam::{Mat3, Quat, Vec3};
 
 use super::geometry::{HandGeometry, finger_positions, thumb_positions};
-use super::spec::{BaseForm, BendCode, CeeOpening, HandshapeError, HandshapeSpec, ThumbPosition};
+use super::spec::{HandshapeError, HandshapeSpec};
 use super::tables::{
     BUNCHED_SPREAD_DEG, CEE_CURL_DEG, CEE_GAP, CLOSED_CMC_DEG, CLOSED_FINGER_DEG, FULL_FLEXION_DEG,
-    PINCH_CURL_DEG, SPREAD_DEG, THUMB_FULL_BEND_DEG, THUMB_RANGE_DEG, default_splay, default_thumb,
-    opposing_fingers, selected_fingers, thumb_angles_deg,
+    PINCH_CURL_DEG, SPREAD_DEG, THUMB_ACROSS, THUMB_FULL_BEND_DEG, THUMB_OPPOSED, THUMB_RANGE_DEG,
+    default_splay, default_thumb, opposing_fingers, selected_fingers, thumb_angles_deg,
 };
+use crate::phonology::{BendCode, CeeOpening, Handshape};
 use crate::synth::Side;
 use crate::synth::side::MirrorFromRight;
 
@@ -34,6 +35,9 @@ const THUMB_ACROSS_CLEARANCE: f32 = 0.019;
 /// Direction from the finger tip to the thumb tip across a cee's opening, in the right-hand
 /// frame: proximal (toward the wrist) and a little palmar and radial, as in the cee glyph.
 const CEE_OPENING_DIRECTION: Vec3 = Vec3::new(0.3, 0.9, 0.3);
+
+/// All joints straight (code 000).
+const STRAIGHT: BendCode = BendCode::from_units([0, 0, 0]);
 
 /// Angles of one finger (radians; flexion + toward the palm, spread + toward the thumb).
 #[derive(Debug, Clone, Copy, PartialEq, Default)]
@@ -142,19 +146,7 @@ fn deg(v: f32) -> f32 {
 }
 
 fn bend_angles(code: BendCode) -> [f32; 3] {
-    let d = [code.base, code.middle, code.end];
-    std::array::from_fn(|k| deg(FULL_FLEXION_DEG[k] * f32::from(d[k]) / 4.0))
-}
-
-fn check_code(code: Option<BendCode>) -> Result<(), HandshapeError> {
-    if let Some(c) = code {
-        for d in [c.base, c.middle, c.end] {
-            if d > 4 {
-                return Err(HandshapeError::BadDigit(d));
-            }
-        }
-    }
-    Ok(())
+    std::array::from_fn(|k| deg(FULL_FLEXION_DEG[k] * code.fraction(k)))
 }
 
 /// Pose a hand for `spec` on a hand of `geometry`.
@@ -163,18 +155,12 @@ pub fn solve_handshape(
     geometry: &HandGeometry,
 ) -> Result<HandPose, HandshapeError> {
     geometry.validate()?;
-    check_code(spec.bend)?;
-    for b in spec.digit_bends {
-        check_code(b)?;
+    if spec.base == Handshape::Nondominant {
+        return Err(HandshapeError::NotAShape);
     }
     let thumb_code = spec.thumb.unwrap_or_else(|| default_thumb(spec.base));
-    for d in [thumb_code.away, thumb_code.across] {
-        if d > 4 {
-            return Err(HandshapeError::BadDigit(d));
-        }
-    }
     let splay = spec.splay.unwrap_or_else(|| default_splay(spec.base));
-    if splay > 2 {
+    if !(0.0..=2.0).contains(&splay) {
         return Err(HandshapeError::BadSplay(splay));
     }
     let selected = spec.selected.unwrap_or_else(|| selected_fingers(spec.base));
@@ -183,11 +169,9 @@ pub fn solve_handshape(
     for i in 0..4 {
         let f = &mut fingers[i];
         if selected[i] && opposing.is_none_or(|o| !o[i]) {
-            let code = spec.digit_bends[i + 1]
-                .or(spec.bend)
-                .unwrap_or(BendCode::STRAIGHT);
+            let code = spec.digit_bends[i + 1].or(spec.bend).unwrap_or(STRAIGHT);
             [f.mcp, f.pip, f.dip] = bend_angles(code);
-            f.spread = deg(SPREAD_DEG[i] * f32::from(splay));
+            f.spread = deg(SPREAD_DEG[i] * splay);
         } else if opposing.is_none_or(|o| !o[i]) {
             [f.mcp, f.pip, f.dip] = CLOSED_FINGER_DEG.map(deg);
             f.cmc = deg(CLOSED_CMC_DEG[i]);
@@ -195,15 +179,14 @@ pub fn solve_handshape(
     }
     let mut thumb = ThumbAngles::from_array(thumb_angles_deg(thumb_code).map(deg));
     if let Some(code) = spec.digit_bends[0] {
-        let d = [code.base, code.middle, code.end];
         let extra: [f32; 3] =
-            std::array::from_fn(|k| deg(THUMB_FULL_BEND_DEG[k] * f32::from(d[k]) / 4.0));
+            std::array::from_fn(|k| deg(THUMB_FULL_BEND_DEG[k] * code.fraction(k)));
         thumb.sweep += extra[0];
         thumb.mcp += extra[1];
         thumb.ip += extra[2];
     }
     let mut contact_residual = None;
-    if opposing.is_none() && thumb_code == ThumbPosition::ACROSS && spec.digit_bends[0].is_none() {
+    if opposing.is_none() && thumb_code == THUMB_ACROSS && spec.digit_bends[0].is_none() {
         let target = thumb_across_target(geometry, &fingers, &selected);
         let problem = ContactProblem {
             geometry,
@@ -216,16 +199,13 @@ pub fn solve_handshape(
         thumb = problem.solve(thumb).0;
     }
     if let Some(opposing) = opposing {
-        let is_cee = matches!(
-            spec.base,
-            BaseForm::Cee12 | BaseForm::CeeAll | BaseForm::Cee12Open
-        );
+        let is_cee = spec.base.is_cee();
         let all = opposing.iter().all(|o| *o);
         let (curl, gap) = if is_cee {
             let gap = match spec.cee_opening {
-                CeeOpening::Tight => CEE_GAP[0],
-                CeeOpening::Normal => CEE_GAP[1],
-                CeeOpening::Slack => CEE_GAP[2],
+                Some(CeeOpening::Tight) => CEE_GAP[0],
+                None => CEE_GAP[1],
+                Some(CeeOpening::Slack) => CEE_GAP[2],
             };
             (CEE_CURL_DEG, gap)
         } else {
@@ -250,7 +230,7 @@ pub fn solve_handshape(
             gap,
             fixed_target: None,
         };
-        let preferred = ThumbAngles::from_array(thumb_angles_deg(ThumbPosition::OPPOSED).map(deg));
+        let preferred = ThumbAngles::from_array(thumb_angles_deg(THUMB_OPPOSED).map(deg));
         let (solved_thumb, scale, residual) = contact.solve(preferred);
         thumb = solved_thumb;
         for (i, finger) in fingers.iter_mut().enumerate() {

@@ -2,7 +2,7 @@
 //! out). Ranges are the §3.4 anatomical limits; shape rows are my settings, each chosen to
 //! look like the HamNoSys glyph and checked against the geometry by the tests.
 
-use super::spec::{BaseForm, ThumbPosition};
+use crate::phonology::{Handshape, ThumbCode};
 
 /// Full flexion per bending-code step 4, MCP / PIP / DIP: AAOS 90 / 100 / 90, with the DIP
 /// at Eaton's 80 so that code 4 at both IP joints keeps DIP ≈ ⅔·PIP·(1.2) (Rijpkema & Girard
@@ -56,49 +56,57 @@ pub const THUMB_RANGE_DEG: [[f32; 2]; 4] =
 pub const THUMB_FULL_BEND_DEG: [f32; 3] = [40.0, 55.0, 80.0];
 
 /// Whether fingers 2–5 are extended in a base form (the "selected" fingers).
-pub fn selected_fingers(base: BaseForm) -> [bool; 4] {
+pub fn selected_fingers(base: Handshape) -> [bool; 4] {
     match base {
-        BaseForm::Fist | BaseForm::Pinch12 | BaseForm::Cee12 => [false; 4],
-        BaseForm::Flat | BaseForm::Finger2345 => [true; 4],
-        BaseForm::Finger2 => [true, false, false, false],
-        BaseForm::Finger23 | BaseForm::Finger23Spread => [true, true, false, false],
-        BaseForm::Pinch12Open | BaseForm::Cee12Open => [false, true, true, true],
-        BaseForm::PinchAll | BaseForm::CeeAll => [false; 4],
+        Handshape::Fist | Handshape::Pinch12 | Handshape::Cee12 => [false; 4],
+        Handshape::Flat | Handshape::Finger2345 => [true; 4],
+        Handshape::Finger2 => [true, false, false, false],
+        Handshape::Finger23 | Handshape::Finger23Spread => [true, true, false, false],
+        Handshape::Pinch12Open | Handshape::Cee12Open => [false, true, true, true],
+        Handshape::PinchAll | Handshape::CeeAll | Handshape::Nondominant => [false; 4],
     }
 }
 
 /// The splay a base form has unless notated.
-pub fn default_splay(base: BaseForm) -> u8 {
+pub fn default_splay(base: Handshape) -> f32 {
     match base {
-        BaseForm::Finger23Spread | BaseForm::Finger2345 => 1,
-        _ => 0,
+        Handshape::Finger23Spread | Handshape::Finger2345 => 1.0,
+        _ => 0.0,
     }
 }
 
 /// The thumb position a base form has unless notated (pinch/cee thumbs are solved instead).
-pub fn default_thumb(base: BaseForm) -> ThumbPosition {
+pub fn default_thumb(base: Handshape) -> ThumbCode {
     match base {
-        BaseForm::Flat => ThumbPosition::ALONGSIDE,
-        BaseForm::Finger2345 => ThumbPosition { away: 0, across: 4 },
-        _ => ThumbPosition::ACROSS,
+        Handshape::Flat => THUMB_ALONGSIDE,
+        Handshape::Finger2345 => ThumbCode::from_units([0, 4]),
+        _ => THUMB_ACROSS,
     }
 }
 
 /// Which fingers curl to meet the thumb in a pinch or cee, if the base form is one.
-pub fn opposing_fingers(base: BaseForm) -> Option<[bool; 4]> {
+pub fn opposing_fingers(base: Handshape) -> Option<[bool; 4]> {
     match base {
-        BaseForm::Pinch12 | BaseForm::Pinch12Open | BaseForm::Cee12 | BaseForm::Cee12Open => {
+        Handshape::Pinch12 | Handshape::Pinch12Open | Handshape::Cee12 | Handshape::Cee12Open => {
             Some([true, false, false, false])
         }
-        BaseForm::PinchAll | BaseForm::CeeAll => Some([true; 4]),
+        Handshape::PinchAll | Handshape::CeeAll => Some([true; 4]),
         _ => None,
     }
 }
 
-/// Thumb angles (degrees) for a thumb-position code, bilinear between the corners.
-pub fn thumb_angles_deg(position: ThumbPosition) -> [f32; 4] {
-    let a = f32::from(position.away.min(4)) / 4.0;
-    let c = f32::from(position.across.min(4)) / 4.0;
+/// Thumb alongside the index finger (code 00): the flat hand's thumb.
+pub const THUMB_ALONGSIDE: ThumbCode = ThumbCode::from_units([0, 0]);
+/// `across` (24): the fist's thumb over the closed fingers.
+pub const THUMB_ACROSS: ThumbCode = ThumbCode::from_units([2, 4]);
+/// `opposed` (44): the thumb facing the finger pads, the start of a pinch or cee solve.
+pub const THUMB_OPPOSED: ThumbCode = ThumbCode::from_units([4, 4]);
+
+/// Thumb angles (degrees) for a thumb-position code (first amount: away from the hand,
+/// second: across toward the little finger), bilinear between the corners.
+pub fn thumb_angles_deg(position: ThumbCode) -> [f32; 4] {
+    let a = position.fraction(0);
+    let c = position.fraction(1);
     let [alongside, out, across, opposed] = THUMB_CORNERS_DEG;
     std::array::from_fn(|k| {
         let not_across = alongside[k] + (out[k] - alongside[k]) * a;
