@@ -6,10 +6,11 @@ use std::hint::black_box;
 use criterion::{Criterion, criterion_group, criterion_main};
 use glam::{Quat, Vec3};
 use signloom::metrics::Capsule;
+use signloom::phonology::Handshape as BaseForm;
 use signloom::synth::arm::{
     ArmEnvironment, ArmLengths, ArmRequest, ArmRig, BodyAxes, HandRestAxes, RestArm, solve_arm,
 };
-use signloom::synth::handshape::{BaseForm, HandGeometry, HandshapeSpec, solve_handshape};
+use signloom::synth::handshape::{HandGeometry, HandshapeSpec, solve_handshape};
 use signloom::synth::{ControllerParams, RotationChannel, Side, VectorState};
 
 fn right_arm() -> ArmRig {
@@ -26,7 +27,7 @@ fn right_arm() -> ArmRig {
             forearm: elbow.distance(wrist),
         },
         rest: RestArm::from_joint_centres(shoulder, elbow, wrist, &body),
-        hand_rest: HandRestAxes::hanging(Side::Right),
+        hand_rest: HandRestAxes::along_forearm(Side::Right, elbow, wrist),
         body,
         midline: Vec3::new(0.0, 1.45, -0.03),
         upper_arm_radius: 0.045,
