@@ -239,10 +239,12 @@ impl EditorApp {
         let errors = doc.analysis().count(Severity::Error);
         let warnings = doc.analysis().count(Severity::Warning);
         ui.label(format!(
-            "sign {} of {} · {} symbols · {errors} errors · {warnings} warnings",
+            "sign {} of {} · {} · {} · {}",
             self.session.current_index() + 1,
             self.session.signs().len(),
-            doc.len()
+            counted(doc.len(), "symbol"),
+            counted(errors, "error"),
+            counted(warnings, "warning")
         ));
         if let Some(status) = &self.status {
             ui.separator();
@@ -354,6 +356,15 @@ impl EditorApp {
                 .select(Selection::range(index..index + 1));
             ui.memory_mut(|m| m.request_focus(notation_field::field_id()));
         }
+    }
+}
+
+/// "1 error", "2 errors".
+fn counted(count: usize, noun: &str) -> String {
+    if count == 1 {
+        format!("1 {noun}")
+    } else {
+        format!("{count} {noun}s")
     }
 }
 

@@ -41,7 +41,8 @@ pub fn show(ui: &mut Ui, session: &Session) -> Option<SignsAction> {
                     .horizontal(|ui| {
                         let label = ui.selectable_label(selected, format!("{gloss}{marker}"));
                         if errors > 0 {
-                            ui.colored_label(super::ERROR_COLOR, format!("{errors} errors"));
+                            let noun = if errors == 1 { "error" } else { "errors" };
+                            ui.colored_label(super::ERROR_COLOR, format!("{errors} {noun}"));
                         }
                         label
                     })
