@@ -1,346 +1,26 @@
-//! A generic XML element tree: what a SiGML file is before anyone interprets it.
-//!
-//! The SiGML reader builds its sign model on top of this tree, the gestural reader walks the
-//! `hamgestural_sign` subtrees of it, and the editor's SiGML tree view shows it as is.
-//!
-//! # What is kept
-//!
-//! * Elements with their name and attributes exactly as written (order kept, values with
-//!   entities resolved), and the line:column where each element starts.
-//! * Comments, processing instructions and non-whitespace text, as [`Node`]s in document order,
-//!   so that a read/write round trip loses nothing a person wrote. SiGML itself carries all its
-//!   data in elements and attributes; a comment is a transcriber's note and text inside a SiGML
-//!   element is a mistake worth showing, so neither is dropped.
-//! * The DOCTYPE (legacy UEA files carry one) and comments before and after the root.
-//!
-//! Whitespace-only text between elements is formatting and is not kept: the canonical writer
-//! re-indents. CDATA sections become ordinary text (same content, written escaped). The XML
-//! declaration is not kept: the writer always writes `<?xml version="1.0" encoding="UTF-8"?>`,
-//! because it always writes UTF-8.
-//!
-//! # Reading
-//!
-//! [`read`] is tolerant of what real SiGML files do (whitespace and comments anywhere, an XML
-//! declaration or none, a DOCTYPE or none, a byte-order mark) and strict about what makes a file
-//! not XML: a malformed document gives one [`XmlError`] with the line and column of the problem
-//! and a message saying what is wrong. It never panics.
-//!
-//! # Writing
-//!
-//! [`write`] produces the canonical form: UTF-8, XML declaration, one element per line indented
-//! by two spaces, attributes in their original order, `<name/>` for empty elements, and `&`,
-//! `<`, `>` and `"` escaped (plus tab, line feed and carriage return inside attribute values,
-//! which XML would otherwise turn into spaces on the next read). An element that contains
-//! non-whitespace text is written on one line with its children inline, so that its text is not
-//! changed by indentation.
+//! The tolerant reader: quick-xml events → [`Document`], with line:column positions and
+//! located errors.
 
+use super::{Attribute, Document, Element, MAX_DEPTH, Node, Position, XmlError};
 use quick_xml::XmlVersion;
 use quick_xml::escape::resolve_predefined_entity;
 use quick_xml::events::{BytesStart, Event};
 use quick_xml::reader::Reader;
-use std::fmt;
-
-/// The deepest element nesting accepted. Real SiGML nests about ten levels (a `split_motion`
-/// of `par_motion`s of `seq_motion`s inside `sign_manual` inside `hamgestural_sign` inside
-/// `sigml`); 256 leaves ample room while keeping the recursive writer and the recursive drop of
-/// a tree far inside a thread's default 2 MiB stack, whatever a malicious file contains.
-pub const MAX_DEPTH: usize = 256;
-
-/// Where something starts in the source text: 1-based line and column (column counted in
-/// characters, not bytes, so it matches what an editor shows).
-#[derive(Clone, Copy, Debug, Default, PartialEq, Eq, Hash, PartialOrd, Ord)]
-pub struct Position {
-    /// Line number, from 1.
-    pub line: usize,
-    /// Column number in characters, from 1.
-    pub column: usize,
-}
-
-impl fmt::Display for Position {
-    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
-        write!(f, "{}:{}", self.line, self.column)
-    }
-}
-
-/// One attribute, as written in the file (name verbatim, value with entities resolved).
-#[derive(Clone, Debug, PartialEq, Eq)]
-pub struct Attribute {
-    /// The attribute name, e.g. `gloss`.
-    pub name: String,
-    /// The attribute value, unescaped.
-    pub value: String,
-}
-
-/// One XML element with everything inside it.
-#[derive(Clone, Debug, PartialEq, Eq)]
-pub struct Element {
-    /// The element name, verbatim (SiGML names are case-sensitive: `hamUpperarm`).
-    pub name: String,
-    /// Attributes in the order they were written.
-    pub attributes: Vec<Attribute>,
-    /// Child nodes in document order.
-    pub children: Vec<Node>,
-    /// Where the element's `<` is in the source; the default (0:0) for elements built in code.
-    pub position: Position,
-}
-
-/// A child of an element: another element, or something a person wrote between elements.
-#[derive(Clone, Debug, PartialEq, Eq)]
-pub enum Node {
-    /// A child element.
-    Element(Element),
-    /// Character data that is not only whitespace (unescaped; CDATA included).
-    Text {
-        /// The text, exactly as it reads after unescaping.
-        content: String,
-        /// Where it starts.
-        position: Position,
-    },
-    /// A comment, without the `<!--` `-->` delimiters.
-    Comment {
-        /// The comment text.
-        content: String,
-        /// Where it starts.
-        position: Position,
-    },
-    /// A processing instruction, without `<?` `?>` (e.g. `xml-stylesheet href="…"`).
-    ProcessingInstruction {
-        /// Target and content as written.
-        content: String,
-        /// Where it starts.
-        position: Position,
-    },
-}
-
-/// A whole XML document.
-#[derive(Clone, Debug, PartialEq, Eq)]
-pub struct Document {
-    /// The DOCTYPE declaration's content (after `<!DOCTYPE `), if the file had one.
-    pub doctype: Option<String>,
-    /// Comments and processing instructions before the root element.
-    pub before_root: Vec<Node>,
-    /// The root element (`sigml`, `sigml_collection`, …).
-    pub root: Element,
-    /// Comments and processing instructions after the root element.
-    pub after_root: Vec<Node>,
-}
-
-/// Why a document is not well-formed XML, and where.
-#[derive(Clone, Debug, PartialEq, Eq, thiserror::Error)]
-#[error("line {}, column {}: {message}", position.line, position.column)]
-pub struct XmlError {
-    /// Where the problem is.
-    pub position: Position,
-    /// What is wrong, in words.
-    pub message: String,
-}
-
-impl Element {
-    /// An element with no attributes and no children, as built in code.
-    pub fn new(name: impl Into<String>) -> Element {
-        Element {
-            name: name.into(),
-            attributes: Vec::new(),
-            children: Vec::new(),
-            position: Position::default(),
-        }
-    }
-
-    /// The same element with one more attribute (builder style, for writers).
-    pub fn with_attribute(mut self, name: impl Into<String>, value: impl Into<String>) -> Element {
-        self.attributes.push(Attribute {
-            name: name.into(),
-            value: value.into(),
-        });
-        self
-    }
-
-    /// The same element with one more child element (builder style, for writers).
-    pub fn with_child(mut self, child: Element) -> Element {
-        self.children.push(Node::Element(child));
-        self
-    }
-
-    /// The value of the attribute called `name`, if present.
-    pub fn attribute(&self, name: &str) -> Option<&str> {
-        self.attributes
-            .iter()
-            .find(|attribute| attribute.name == name)
-            .map(|attribute| attribute.value.as_str())
-    }
-
-    /// The child elements, in order, skipping text and comments.
-    pub fn elements(&self) -> impl Iterator<Item = &Element> {
-        self.children.iter().filter_map(|node| match node {
-            Node::Element(element) => Some(element),
-            _ => None,
-        })
-    }
-
-    /// The first child element called `name`.
-    pub fn element(&self, name: &str) -> Option<&Element> {
-        self.elements().find(|element| element.name == name)
-    }
-
-    /// True when the element has no children at all (it is written as `<name/>`).
-    pub fn is_empty(&self) -> bool {
-        self.children.is_empty()
-    }
-}
+use std::cell::Cell;
 
 /// Reads an XML document. See the module documentation for what is kept and what is an error.
 pub fn read(source: &str) -> Result<Document, XmlError> {
     TreeReader::new(source).read()
 }
 
-/// Writes a document in the canonical form described in the module documentation.
-pub fn write(document: &Document) -> String {
-    let mut out = String::with_capacity(1024);
-    out.push_str("<?xml version=\"1.0\" encoding=\"UTF-8\"?>\n");
-    if let Some(doctype) = &document.doctype {
-        out.push_str("<!DOCTYPE ");
-        out.push_str(doctype.trim());
-        out.push_str(">\n");
-    }
-    for node in &document.before_root {
-        write_node(node, 0, &mut out);
-        out.push('\n');
-    }
-    write_element(&document.root, 0, &mut out);
-    out.push('\n');
-    for node in &document.after_root {
-        write_node(node, 0, &mut out);
-        out.push('\n');
-    }
-    out
-}
-
-/// Writes one element (and its subtree) at indentation `depth`, without a trailing newline.
-/// Exposed so that callers can render a fragment (the editor's tree view, error messages).
-pub fn write_element(element: &Element, depth: usize, out: &mut String) {
-    indent(depth, out);
-    write_element_inline(element, depth, out);
-}
-
-const INDENT: &str = "  ";
-
-fn indent(depth: usize, out: &mut String) {
-    for _ in 0..depth {
-        out.push_str(INDENT);
-    }
-}
-
-fn write_element_inline(element: &Element, depth: usize, out: &mut String) {
-    out.push('<');
-    out.push_str(&element.name);
-    for attribute in &element.attributes {
-        out.push(' ');
-        out.push_str(&attribute.name);
-        out.push_str("=\"");
-        escape_attribute(&attribute.value, out);
-        out.push('"');
-    }
-    if element.children.is_empty() {
-        out.push_str("/>");
-        return;
-    }
-    out.push('>');
-    let has_text = element
-        .children
-        .iter()
-        .any(|node| matches!(node, Node::Text { .. }));
-    if has_text {
-        for node in &element.children {
-            match node {
-                Node::Element(child) => write_element_inline(child, depth + 1, out),
-                other => write_node_inline(other, out),
-            }
-        }
-    } else {
-        for node in &element.children {
-            out.push('\n');
-            write_node(node, depth + 1, out);
-        }
-        out.push('\n');
-        indent(depth, out);
-    }
-    out.push_str("</");
-    out.push_str(&element.name);
-    out.push('>');
-}
-
-fn write_node(node: &Node, depth: usize, out: &mut String) {
-    match node {
-        Node::Element(element) => write_element(element, depth, out),
-        other => {
-            indent(depth, out);
-            write_node_inline(other, out);
-        }
-    }
-}
-
-fn write_node_inline(node: &Node, out: &mut String) {
-    match node {
-        Node::Element(element) => write_element_inline(element, 0, out),
-        Node::Text { content, .. } => escape_text(content, out),
-        Node::Comment { content, .. } => {
-            out.push_str("<!--");
-            out.push_str(&well_formed_comment(content));
-            out.push_str("-->");
-        }
-        Node::ProcessingInstruction { content, .. } => {
-            out.push_str("<?");
-            out.push_str(content);
-            out.push_str("?>");
-        }
-    }
-}
-
-/// XML forbids `--` inside a comment and a comment ending in `-`; the reader tolerates both
-/// (browsers and CWASA are not consistent about them), so the writer separates such hyphens
-/// with a space to keep its output well-formed. Comments carry no sign data.
-fn well_formed_comment(content: &str) -> String {
-    let mut fixed = content.replace("--", "- -");
-    while fixed.contains("--") {
-        fixed = fixed.replace("--", "- -");
-    }
-    if fixed.ends_with('-') {
-        fixed.push(' ');
-    }
-    fixed
-}
-
-fn escape_text(text: &str, out: &mut String) {
-    for c in text.chars() {
-        match c {
-            '&' => out.push_str("&amp;"),
-            '<' => out.push_str("&lt;"),
-            '>' => out.push_str("&gt;"),
-            '\r' => out.push_str("&#13;"),
-            c => out.push(c),
-        }
-    }
-}
-
-fn escape_attribute(value: &str, out: &mut String) {
-    for c in value.chars() {
-        match c {
-            '&' => out.push_str("&amp;"),
-            '<' => out.push_str("&lt;"),
-            '>' => out.push_str("&gt;"),
-            '"' => out.push_str("&quot;"),
-            '\t' => out.push_str("&#9;"),
-            '\n' => out.push_str("&#10;"),
-            '\r' => out.push_str("&#13;"),
-            c => out.push(c),
-        }
-    }
-}
-
 /// Byte offsets → line:column, for the positions the reader records.
 struct LineIndex<'a> {
     source: &'a str,
     line_starts: Vec<usize>,
+    /// The last offset asked for and its position. The reader asks in increasing order, so the
+    /// column of the next offset on the same line is counted from here, not from the line start:
+    /// files without line breaks (the Algerian lexicon is one line) stay linear to read.
+    last: Cell<(usize, Position)>,
 }
 
 impl<'a> LineIndex<'a> {
@@ -350,6 +30,7 @@ impl<'a> LineIndex<'a> {
         LineIndex {
             source,
             line_starts,
+            last: Cell::new((0, Position { line: 1, column: 1 })),
         }
     }
 
@@ -360,8 +41,16 @@ impl<'a> LineIndex<'a> {
         }
         let line = self.line_starts.partition_point(|&start| start <= offset);
         let line_start = self.line_starts[line - 1];
-        let column = self.source[line_start..offset].chars().count() + 1;
-        Position { line, column }
+        let (last_offset, last_position) = self.last.get();
+        let (from, column_there) = if last_position.line == line && last_offset <= offset {
+            (last_offset, last_position.column)
+        } else {
+            (line_start, 1)
+        };
+        let column = column_there + self.source[from..offset].chars().count();
+        let position = Position { line, column };
+        self.last.set((offset, position));
+        position
     }
 }
 
@@ -737,6 +426,25 @@ mod tests {
     }
 
     #[test]
+    fn positions_on_one_long_line_and_after_going_back() {
+        let source = format!("<a>{}</a>", "<bé/>".repeat(1000));
+        let document = read(&source).unwrap();
+        let last = document.root.elements().last().unwrap();
+        assert_eq!(
+            last.position,
+            Position {
+                line: 1,
+                column: 4 + 5 * 999
+            }
+        );
+        let index = LineIndex::new("ab\ncdé\nf");
+        assert_eq!(index.position(8), Position { line: 3, column: 1 });
+        assert_eq!(index.position(9), Position { line: 3, column: 2 });
+        assert_eq!(index.position(5), Position { line: 2, column: 3 });
+        assert_eq!(index.position(0), Position { line: 1, column: 1 });
+    }
+
+    #[test]
     fn positions_count_characters_not_bytes() {
         let document = read("<a b=\"ääää\"><c/></a>").unwrap();
         let c = document.root.elements().next().unwrap();
@@ -811,51 +519,5 @@ mod tests {
                 position: Position { line: 1, column: 4 }
             }]
         );
-    }
-
-    #[test]
-    fn canonical_writer_indents_escapes_and_round_trips() {
-        let source = "<sigml><!-- note --><hns_sign gloss=\"a&quot;&lt;b\" note=\"x&#10;y\"><hamnosys_manual><hamfist/></hamnosys_manual></hns_sign><t>a<b/>c</t></sigml>";
-        let document = read(source).unwrap();
-        let written = write(&document);
-        assert_eq!(
-            written,
-            "<?xml version=\"1.0\" encoding=\"UTF-8\"?>\n<sigml>\n  <!-- note -->\n  <hns_sign gloss=\"a&quot;&lt;b\" note=\"x&#10;y\">\n    <hamnosys_manual>\n      <hamfist/>\n    </hamnosys_manual>\n  </hns_sign>\n  <t>a<b/>c</t>\n</sigml>\n"
-        );
-        let reread = read(&written).unwrap();
-        assert_eq!(strip_positions(reread.root), strip_positions(document.root));
-    }
-
-    #[test]
-    fn writer_keeps_comments_well_formed() {
-        let document = read("<a><!-- x -- y ---></a>").unwrap();
-        let written = write(&document);
-        assert!(written.contains("<!-- x - - y - -->"), "{written}");
-        assert!(read(&written).is_ok());
-    }
-
-    /// Positions differ after rewriting; everything else must not.
-    fn strip_positions(mut element: Element) -> Element {
-        element.position = Position::default();
-        element.children = element
-            .children
-            .into_iter()
-            .map(|node| match node {
-                Node::Element(child) => Node::Element(strip_positions(child)),
-                Node::Text { content, .. } => Node::Text {
-                    content,
-                    position: Position::default(),
-                },
-                Node::Comment { content, .. } => Node::Comment {
-                    content,
-                    position: Position::default(),
-                },
-                Node::ProcessingInstruction { content, .. } => Node::ProcessingInstruction {
-                    content,
-                    position: Position::default(),
-                },
-            })
-            .collect();
-        element
     }
 }
