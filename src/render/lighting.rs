@@ -35,7 +35,7 @@ pub struct Lighting {
 impl Default for Lighting {
     /// Three-point studio lighting: a warm key from the upper left in front, a cool, weaker
     /// fill from the right, and a sky/ground hemisphere so shadowed sides never go black.
-    /// The strengths sum to about 1.1 at the brightest point, so light skin does not clip.
+    /// The strengths sum to about 1.2 at the brightest point, so light skin does not clip.
     fn default() -> Self {
         Lighting {
             key_direction: Vec3::new(-0.6, 0.65, 0.45).normalize(),
