@@ -6,7 +6,7 @@
 
 mod cli;
 
-use clap::{Parser, Subcommand};
+use clap::Parser;
 use std::path::PathBuf;
 use std::process::ExitCode;
 
@@ -21,22 +21,32 @@ use std::process::ExitCode;
 struct Args {
     /// A .sigml file, a HamNoSys text file, or a lexicon database to open in the editor.
     file: Option<PathBuf>,
+    /// A batch command instead of the editor.
     #[command(subcommand)]
     command: Option<Command>,
 }
 
-/// The batch commands.
-#[derive(Subcommand)]
+/// The batch commands (docs/cli.md).
+#[derive(clap::Subcommand)]
 enum Command {
+    /// Report every sign's errors and warnings.
+    Check(cli::check::CheckArgs),
+    /// Convert signs between HNS-SiGML and HamNoSys text.
+    Convert(cli::convert::ConvertArgs),
     /// Show or re-derive an avatar (measurements, joints, sites, neutral space).
     Avatar(cli::avatar::AvatarArgs),
+    /// Import, export, list and search lexicon databases.
+    Lexicon(cli::lexicon::LexiconArgs),
 }
 
 fn main() -> ExitCode {
     let args = Args::parse();
     let outcome = match args.command {
         None => cli::editor::run(args.file),
+        Some(Command::Check(check)) => cli::check::run(&check),
+        Some(Command::Convert(convert)) => cli::convert::run(&convert),
         Some(Command::Avatar(command)) => cli::avatar::run(command),
+        Some(Command::Lexicon(lexicon)) => cli::lexicon::run(&lexicon),
     };
     match outcome {
         Ok(status) => status.into(),
