@@ -203,3 +203,16 @@ fn switching_signs_keeps_each_ones_text_and_history() {
     harness.run();
     assert_eq!(notation(&harness), "hamfist");
 }
+
+#[test]
+fn after_choosing_another_sign_a_click_in_the_field_takes_typing() {
+    let session = Session::from_text("A\thamfist\nB\thamflathand\n", None);
+    let mut harness = editor(session);
+    click(&mut harness, "B");
+    click(&mut harness, "Notation");
+    harness.get_by_label("Notation").type_text("chest");
+    harness.run();
+    harness.key_press(Key::Enter);
+    harness.run();
+    assert_eq!(notation(&harness), "hamflathand,hamchest");
+}
