@@ -144,14 +144,7 @@ fn gestural_signs_pass_through_hns_and_cannot_become_text() {
 }
 
 #[test]
-fn gestural_output_is_refused_for_now_and_bad_arguments_are_exit_two() {
-    let run = signloom(&["convert", "-", "--to", "gestural", "-o", "-"], "");
-    assert_eq!(run.code, Some(2));
-    assert!(
-        run.stderr.contains("gestural output is not available yet"),
-        "{}",
-        run.stderr
-    );
+fn bad_arguments_are_exit_two() {
     assert_eq!(
         signloom(&["convert", "-", "--to", "pdf", "-o", "-"], "").code,
         Some(2)
@@ -170,5 +163,5 @@ fn malformed_input_is_exit_one_with_a_location() {
         "<sigml>\n<hns_sign gloss=\"a>\n</sigml>",
     );
     assert_eq!(run.code, Some(1));
-    assert!(run.stderr.contains("line 2"), "{}", run.stderr);
+    assert!(run.stderr.starts_with("-:2:"), "{}", run.stderr);
 }

@@ -4,13 +4,19 @@
 mod render_support;
 
 use glam::{Quat, Vec3};
-use render_support::{luma, pixel_of, renderer};
+use render_support::{pixel_of, renderer};
 use signloom::render::camera::Framing;
 use signloom::render::scene::SceneElement;
 use signloom::render::{
     CameraPreset, Colour, FloorGrid, OrbitCamera, OverlayLayer, RenderError, RenderStyle, Scene,
     Shading, Shape,
 };
+
+/// Perceived brightness of an sRGB pixel (Rec. 601 weights), 0..255.
+pub fn luma(pixel: &image::Rgba<u8>) -> f32 {
+    let [r, g, b, _] = pixel.0;
+    0.299 * r as f32 + 0.587 * g as f32 + 0.114 * b as f32
+}
 
 const WIDTH: u32 = 160;
 const HEIGHT: u32 = 120;
@@ -454,6 +460,111 @@ fn bad_scenes_and_sizes_are_reported_not_drawn() {
         assert!(
             matches!(result, Err(RenderError::InvalidSize { .. })),
             "{width}×{height}: {result:?}"
+        );
+    }
+}
+
+#[test]
+fn a_tapered_capsule_narrows_towards_its_thin_end() {
+    let Some(mut renderer) = renderer() else {
+        return;
+    };
+    let camera = front_camera();
+    let (a, b) = (Vec3::new(-0.4, 0.0, 0.0), Vec3::new(0.4, 0.0, 0.0));
+    let scene = Scene {
+        shapes: vec![Shape::tapered_capsule(a, b, 0.12, 0.04, RED)],
+        overlays: vec![],
+    };
+    let image = renderer
+        .render(&scene, &camera, &RenderStyle::default(), WIDTH, HEIGHT)
+        .unwrap();
+    let red_rows = |x: u32| {
+        (0..HEIGHT)
+            .filter(|&y| is_red(image.get_pixel(x, y)))
+            .count() as f32
+    };
+    let pixels_per_metre = {
+        let (x0, _) = pixel_of(&camera, WIDTH, HEIGHT, a);
+        let (x1, _) = pixel_of(&camera, WIDTH, HEIGHT, b);
+        (x1 - x0) as f32 / 0.8
+    };
+    let thick = red_rows(pixel_of(&camera, WIDTH, HEIGHT, a).0) / pixels_per_metre;
+    let thin = red_rows(pixel_of(&camera, WIDTH, HEIGHT, b).0) / pixels_per_metre;
+    assert!((thick - 0.24).abs() < 0.03, "thick end {thick} m across");
+    assert!((thin - 0.08).abs() < 0.03, "thin end {thin} m across");
+}
+
+#[test]
+fn a_renderer_draws_into_its_own_targets_and_refuses_others() {
+    // The editor's path: its own device, a SceneRenderer and targets it re-renders into.
+    let gpu = match signloom::render::Gpu::headless() {
+        Ok(gpu) => gpu,
+        Err(error) => {
+            assert!(render_support::renderer().is_none(), "{error}");
+            return;
+        }
+    };
+    let mut scene_renderer = signloom::render::SceneRenderer::new(&gpu.device, gpu.sample_count());
+    let target = scene_renderer.create_target(&gpu.device, 64, 48).unwrap();
+    let scene = Scene {
+        shapes: vec![Shape::sphere(Vec3::ZERO, 0.5, RED)],
+        overlays: vec![],
+    };
+    let style = RenderStyle::default();
+    scene_renderer
+        .render(
+            &gpu.device,
+            &gpu.queue,
+            &target,
+            &scene,
+            &front_camera(),
+            &style,
+        )
+        .unwrap();
+    let image = target.read_rgba(&gpu.device, &gpu.queue).unwrap();
+    assert!(is_red(image.get_pixel(32, 24)));
+    assert_eq!(
+        target.colour_texture().format(),
+        wgpu::TextureFormat::Rgba8Unorm
+    );
+    assert!(
+        target
+            .colour_texture()
+            .usage()
+            .contains(wgpu::TextureUsages::TEXTURE_BINDING)
+    );
+
+    // Re-rendering an empty scene into the same target clears it.
+    scene_renderer
+        .render(
+            &gpu.device,
+            &gpu.queue,
+            &target,
+            &Scene::new(),
+            &front_camera(),
+            &style,
+        )
+        .unwrap();
+    let cleared = target.read_rgba(&gpu.device, &gpu.queue).unwrap();
+    assert_eq!(
+        cleared.get_pixel(32, 24).0[..3],
+        style.background.to_srgb8()
+    );
+
+    // A target without multisampling does not fit a multisampling renderer.
+    if gpu.sample_count() > 1 {
+        let foreign = signloom::render::OffscreenTarget::new(&gpu.device, 64, 48, 1).unwrap();
+        let result = scene_renderer.render(
+            &gpu.device,
+            &gpu.queue,
+            &foreign,
+            &scene,
+            &front_camera(),
+            &style,
+        );
+        assert!(
+            matches!(result, Err(RenderError::SampleCountMismatch { .. })),
+            "{result:?}"
         );
     }
 }
