@@ -19,12 +19,12 @@ pub const SIGML_EXTENSIONS: &[&str] = &["sigml", "xml"];
 #[derive(Debug, thiserror::Error)]
 pub enum SessionError {
     /// The file could not be read.
-    #[error("cannot read {}: {source}", path.display())]
+    #[error("cannot read {}: {reason}", path.display())]
     Read {
         /// The file.
         path: PathBuf,
         /// The operating system's reason.
-        source: std::io::Error,
+        reason: std::io::Error,
     },
     /// The file is not UTF-8 text.
     #[error("{} is not UTF-8 text (SiGML and HamNoSys text files are UTF-8)", path.display())]
@@ -33,20 +33,20 @@ pub enum SessionError {
         path: PathBuf,
     },
     /// The file is meant as SiGML but is not readable SiGML.
-    #[error("{}: {source}", path.display())]
+    #[error("{}: {reason}", path.display())]
     Sigml {
         /// The file.
         path: PathBuf,
         /// Where and why reading stopped.
-        source: SigmlError,
+        reason: SigmlError,
     },
     /// The file could not be written.
-    #[error("cannot write {}: {source}", path.display())]
+    #[error("cannot write {}: {reason}", path.display())]
     Write {
         /// The file.
         path: PathBuf,
         /// The operating system's reason.
-        source: std::io::Error,
+        reason: std::io::Error,
     },
 }
 
@@ -161,9 +161,9 @@ impl Session {
     /// Opens a SiGML file (by extension, or by content starting with `<`) or a HamNoSys text
     /// file.
     pub fn open(path: &Path) -> Result<Session, SessionError> {
-        let bytes = std::fs::read(path).map_err(|source| SessionError::Read {
+        let bytes = std::fs::read(path).map_err(|reason| SessionError::Read {
             path: path.to_owned(),
-            source,
+            reason,
         })?;
         let source = String::from_utf8(bytes).map_err(|_| SessionError::NotText {
             path: path.to_owned(),
@@ -173,10 +173,10 @@ impl Session {
             .trim_start()
             .starts_with('<');
         if FileFormat::of_path(path) == FileFormat::Sigml || looks_like_xml {
-            Session::from_sigml(&source, Some(path.to_owned())).map_err(|source| {
+            Session::from_sigml(&source, Some(path.to_owned())).map_err(|reason| {
                 SessionError::Sigml {
                     path: path.to_owned(),
-                    source,
+                    reason,
                 }
             })
         } else {
@@ -238,9 +238,9 @@ impl Session {
                 text
             }
         };
-        write_atomically(path, &contents).map_err(|source| SessionError::Write {
+        write_atomically(path, &contents).map_err(|reason| SessionError::Write {
             path: path.to_owned(),
-            source,
+            reason,
         })?;
         self.file = Some(path.to_owned());
         self.signs.iter_mut().for_each(SignDocument::mark_saved);
@@ -259,9 +259,9 @@ impl Session {
             })
             .collect();
         let contents = sigml::gestural::write_document(specs.iter());
-        write_atomically(path, &contents).map_err(|source| SessionError::Write {
+        write_atomically(path, &contents).map_err(|reason| SessionError::Write {
             path: path.to_owned(),
-            source,
+            reason,
         })
     }
 
@@ -279,6 +279,20 @@ impl Session {
     /// Document-level remarks and the units kept without editing (gestural signs, …).
     pub fn document(&self) -> &SigmlDocument {
         &self.document
+    }
+
+    /// The signing units of the file that are kept but not edited here (gestural signs and
+    /// other units), as (gloss, element name), in file order.
+    pub fn kept_units(&self) -> Vec<(&str, &str)> {
+        self.document
+            .signs()
+            .filter_map(|sign| match &sign.body {
+                SignBody::Hns(_) => None,
+                SignBody::Gestural(element) | SignBody::Other(element) => {
+                    Some((sign.gloss(), element.name.as_str()))
+                }
+            })
+            .collect()
     }
 
     /// Every sign being edited, in file order.

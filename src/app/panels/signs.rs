@@ -53,6 +53,17 @@ pub fn show(ui: &mut Ui, session: &Session) -> Option<SignsAction> {
                     action = Some(SignsAction::Select(index));
                 }
             }
+            let kept = session.kept_units();
+            if !kept.is_empty() {
+                ui.separator();
+                ui.label(format!(
+                    "{} units kept as they are (not HamNoSys; saved back unchanged as SiGML):",
+                    kept.len()
+                ));
+                for (gloss, element) in kept {
+                    ui.weak(format!("{gloss}  <{element}>"));
+                }
+            }
         });
     action
 }
