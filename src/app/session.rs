@@ -198,7 +198,10 @@ impl Session {
                 *hns = edited_hns(sign, original.as_ref());
             }
         }
-        for (sign, original) in edited {
+        // Signs added here; the blank one a file without `hns_sign` opens with is not written.
+        for (sign, original) in
+            edited.filter(|(sign, _)| !sign.is_empty() || !sign.gloss().is_empty())
+        {
             document.items.push(Item::Sign(Sign {
                 body: SignBody::Hns(edited_hns(sign, original.as_ref())),
                 position: Default::default(),
@@ -447,6 +450,15 @@ mod tests {
         }
         let reopened = Session::open(&path).unwrap();
         assert_eq!(reopened.current().text(), session.current().text());
+    }
+
+    #[test]
+    fn the_blank_sign_of_a_gestural_only_file_is_not_saved_into_it() {
+        let gestural =
+            "<sigml><hamgestural_sign gloss=\"ONE\"><sign_manual/></hamgestural_sign></sigml>";
+        let session = Session::from_sigml(gestural, None).unwrap();
+        assert_eq!(session.signs().len(), 1);
+        assert_eq!(session.to_document().signs().count(), 1);
     }
 
     #[test]
