@@ -6,4 +6,12 @@
 //! [`lexicon`] as the store, and [`render`], [`export`] and [`metrics`] as consumers.
 //! The editor ([`app`]) re-runs the pipeline on every edit.
 
+pub mod app;
+pub mod avatar;
+pub mod lexicon;
+pub mod metrics;
 pub mod notation;
+pub mod phonology;
+pub mod render;
+pub mod sigml;
+pub mod synth;

@@ -1,6 +1,11 @@
 //! The subcommands of the `signloom` binary, one file each.
 
+pub mod avatar;
+pub mod check;
+pub mod convert;
 pub mod editor;
+pub mod input;
+pub mod lexicon;
 
 use std::process::ExitCode;
 
