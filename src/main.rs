@@ -33,14 +33,20 @@ enum Command {
     Check(cli::check::CheckArgs),
     /// Convert signs between HNS-SiGML and HamNoSys text.
     Convert(cli::convert::ConvertArgs),
+    /// Show or re-derive an avatar (measurements, joints, sites, neutral space).
+    Avatar(cli::avatar::AvatarArgs),
+    /// Import, export, list and search lexicon databases.
+    Lexicon(cli::lexicon::LexiconArgs),
 }
 
 fn main() -> ExitCode {
     let args = Args::parse();
-    let outcome = match &args.command {
+    let outcome = match args.command {
         None => cli::editor::run(args.file),
-        Some(Command::Check(check)) => cli::check::run(check),
-        Some(Command::Convert(convert)) => cli::convert::run(convert),
+        Some(Command::Check(check)) => cli::check::run(&check),
+        Some(Command::Convert(convert)) => cli::convert::run(&convert),
+        Some(Command::Avatar(command)) => cli::avatar::run(command),
+        Some(Command::Lexicon(lexicon)) => cli::lexicon::run(&lexicon),
     };
     match outcome {
         Ok(status) => status.into(),

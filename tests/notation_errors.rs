@@ -193,3 +193,38 @@ fn stray_closing_bracket() {
     assert_eq!(e[0].span, Span::at(5));
     assert_eq!(parsed.signs[0].actions.len(), 2);
 }
+
+#[test]
+fn deeply_nested_brackets_are_an_error_not_a_crash() {
+    let mut text = ham("flathand,extfingero,palml");
+    text.extend(std::iter::repeat_n('\u{E0E2}', 10_000));
+    text.push_str(&ham("moveo"));
+    text.extend(std::iter::repeat_n('\u{E0E3}', 10_000));
+    let parsed = parse(&text);
+    assert!(errors(&parsed).iter().any(|d| d.message.contains("nested")));
+    assert_eq!(print(&parsed), text);
+}
+
+#[test]
+fn orientation_both_inside_and_after_split_hands() {
+    // hearai test_source.txt NDomThumb2-0.
+    let parsed = rejected(
+        "parbegin,finger2,thumbacrossmod,plus,flathand,fingerstraightmod,between,fist,extfingerr,palmd,parend,extfingerr,palmd,cheek,movedo",
+    );
+    let e = errors(&parsed);
+    assert_eq!(e[0].span, Span::at(11));
+    assert!(
+        e[0].message.contains("inside the brackets"),
+        "{}",
+        e[0].message
+    );
+}
+
+#[test]
+fn obsolete_crossing_movement_is_accepted_with_a_warning() {
+    let parsed = parse(&ham("finger2,extfingeru,palml,movex"));
+    assert!(parsed.is_ok());
+    assert_eq!(parsed.diagnostics.len(), 1);
+    assert_eq!(parsed.diagnostics[0].span, Span::at(3));
+    assert!(parsed.diagnostics[0].message.contains("obsolete"));
+}

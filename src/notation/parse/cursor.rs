@@ -47,6 +47,8 @@ pub(super) struct Cursor<'t> {
     furthest: usize,
     /// What was expected there.
     expected: Vec<Expected>,
+    /// How many actions the cursor is inside (bracket nesting), to bound the recursion.
+    pub depth: usize,
 }
 
 impl<'t> Cursor<'t> {
@@ -57,6 +59,7 @@ impl<'t> Cursor<'t> {
             pos: 0,
             furthest: 0,
             expected: Vec::new(),
+            depth: 0,
         }
     }
 
@@ -300,6 +303,13 @@ fn repeated_role(found: &Token, previous: &Token) -> Option<String> {
             } else {
                 ""
             }
+        ));
+    }
+    if let (Class::ParEnd, Class::ExtFinger(_) | Class::Palm(_)) = (before, now) {
+        return Some(format!(
+            "{} cannot follow `hamparend`: the orientation is either inside the brackets for each \
+             hand, `( hand + hand )`, or after a bracket of handshapes only, `( shape + shape ) orientation`",
+            quoted(found)
         ));
     }
     let what = match (before, now) {
