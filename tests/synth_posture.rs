@@ -131,3 +131,62 @@ fn both_hands_on_mirrored_sites_mirror() {
         "{le} vs {re}"
     );
 }
+
+#[test]
+fn a_notated_orientation_is_what_the_avatar_shows() {
+    use signloom::phonology::{Direction, HandConfig};
+    use signloom::synth::arm::{ArmRequest, solve_arm};
+    use signloom::synth::orientation::{HandFrame, hand_rotation};
+    for avatar in avatars() {
+        let side = Side::Right;
+        let rig = arm_rig(&avatar, side).unwrap();
+        let env = arm_environment(&avatar);
+        let geometry = hand_geometry(&avatar, side).unwrap();
+        let frame = HandFrame::at_rest(&geometry, side);
+        let hand = solve_handshape(&HandshapeSpec::base(BaseForm::Flat), &geometry).unwrap();
+        // Flat hand in front of the chest: fingers out, palm down; fingers out-left, palm down;
+        // fingers up, palm left.
+        // The third is a known gap: the swivel does not yet consider the hand, so a
+        // fingers-up hand in front of the chest is missed — and the miss must be reported.
+        for (fingers, palm, reachable) in [("o", "d", true), ("ol", "d", true), ("u", "l", false)] {
+            let config = HandConfig {
+                ext_finger_dir: Some(Direction::parse(fingers).unwrap()),
+                palm_dir: Some(Direction::parse(palm).unwrap()),
+                ..HandConfig::default()
+            };
+            let wanted = hand_rotation(&frame, &config).unwrap();
+            let wrist = rig.shoulder + Vec3::new(0.05, -0.25, 0.3);
+            let arm = solve_arm(
+                &rig,
+                &env,
+                &ArmRequest {
+                    wrist,
+                    hand_rotation: Some(wanted),
+                    swivel: None,
+                    use_clavicle: true,
+                },
+            );
+            assert!(
+                // §5 item 6: within 22.5°, half of HamNoSys's 45° step; what the wrist's
+                // limits cost is reported, not hidden.
+                arm.reached() && (!reachable || arm.orientation_error < 22.5f32.to_radians()),
+                "{} {fingers}/{palm}: missed by {:.1}°",
+                avatar.name,
+                arm.orientation_error.to_degrees()
+            );
+            let mut pose = Pose::rest(&avatar.skeleton);
+            write_arm(&avatar, side, &arm, &hand, &mut pose).unwrap();
+            let world = avatar.skeleton.forward_kinematics(&pose);
+            let at = |n: &str| world.positions[avatar.skeleton.joint(n).unwrap().0];
+            let shown = at("r_metacarpophalangeal_3") - at("r_radiocarpal");
+            let notated = Direction::parse(fingers).unwrap().unit_vector();
+            assert!(
+                // The avatar shows what the solver reports: the fingers are off by no more
+                // than the reported miss.
+                shown.angle_between(notated) <= arm.orientation_error + 0.2f32.to_radians(),
+                "{} {fingers}/{palm}: fingers {shown}",
+                avatar.name
+            );
+        }
+    }
+}

@@ -4,12 +4,13 @@
 //! state machine over glam types: the damped joint [`controller`], the ball-joint
 //! [`rotation`] channel, [`time_course`]s, the [`arm`] IK (two-bone with swivel, clavicle,
 //! wrist split, joint limits), [`rig`] (the avatar seen by the kernels), [`posture`] (a solved
-//! arm and hand written into the avatar's pose) and [`handshape`] joint angles from the HamNoSys tables and the
+//! arm and hand written into the avatar's pose), hand [`orientation`] from the notated directions and [`handshape`] joint angles from the HamNoSys tables and the
 //! hand's geometry.
 
 pub mod arm;
 pub mod controller;
 pub mod handshape;
+pub mod orientation;
 pub mod posture;
 pub mod rig;
 pub mod rotation;
