@@ -17,6 +17,9 @@ use crate::synth::side::MirrorFromRight;
 /// A contact is solved when thumb tip and target differ by less than this (m): 0.05 mm,
 /// twenty times inside the 1 mm the tests demand.
 const CONTACT_TOLERANCE: f32 = 5e-5;
+/// A thumb resting across the fingers is placed to 1 mm: it is not a contact the notation
+/// names, and the target point is itself an estimate (`THUMB_ACROSS_CLEARANCE`).
+const ACROSS_TOLERANCE: f32 = 1e-3;
 /// Iteration cap of the contact solver; it converges in < 20 on human hand proportions.
 const CONTACT_ITERATIONS: usize = 100;
 /// Damping of the least-squares step (m): keeps steps small near singular thumb poses.
@@ -195,6 +198,7 @@ pub fn solve_handshape(
             spread: [0.0; 4],
             gap: 0.0,
             fixed_target: Some(target),
+            tolerance: ACROSS_TOLERANCE,
         };
         thumb = problem.solve(thumb).0;
     }
@@ -229,6 +233,7 @@ pub fn solve_handshape(
             },
             gap,
             fixed_target: None,
+            tolerance: CONTACT_TOLERANCE,
         };
         let preferred = ThumbAngles::from_array(thumb_angles_deg(THUMB_OPPOSED).map(deg));
         let (solved_thumb, scale, residual) = contact.solve(preferred);
@@ -281,6 +286,8 @@ struct ContactProblem<'a> {
     gap: f32,
     /// A fixed point for the thumb tip instead of finger tips (thumb across).
     fixed_target: Option<Vec3>,
+    /// Residual (m) at which the solve stops.
+    tolerance: f32,
 }
 
 impl ContactProblem<'_> {
@@ -330,7 +337,7 @@ impl ContactProblem<'_> {
         let mut x = pref;
         let mut r = self.residual(&x);
         for _ in 0..CONTACT_ITERATIONS {
-            if r.length() < CONTACT_TOLERANCE {
+            if r.length() < self.tolerance {
                 break;
             }
             let mut jac = [Vec3::ZERO; 5];
