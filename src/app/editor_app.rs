@@ -2,12 +2,13 @@
 //! the panels report into edits of the session.
 //!
 //! Layout: menu bar; the notation field across the top; the palette on the left; the signs of
-//! the file on the right (the lexicon panel and the SiGML tree join it); the problems list at
+//! the file on the right, under the lexicon panel and above the SiGML tree; the problems list at
 //! the bottom; the centre shows the symbol explanation and the sign's structure (the 3D preview
 //! takes it over when the renderer lands).
 
 use super::fonts;
 use super::palette::Palette;
+use super::panels::lexicon::{LexiconAction, LexiconPanel};
 use super::panels::notation_field::{self, NameEntry};
 use super::panels::signs::SignsAction;
 use super::panels::{self, ERROR_COLOR};
@@ -72,6 +73,7 @@ pub struct EditorApp {
     title: String,
     /// The manual elements highlighted in the SiGML tree last frame (to scroll when it moves).
     tree_highlight: std::ops::Range<usize>,
+    pub(super) lexicon: LexiconPanel,
 }
 
 impl EditorApp {
@@ -92,7 +94,89 @@ impl EditorApp {
             frames: 0,
             title: String::new(),
             tree_highlight: 0..0,
+            lexicon: LexiconPanel::default(),
         }
+    }
+
+    /// Shows the lexicon panel on what opening a lexicon gave (the lexicon, or why it could
+    /// not be opened, which is listed in the problems). Without it the editor has no lexicon,
+    /// which keeps tests independent of the user's data directory.
+    pub fn with_lexicon(
+        mut self,
+        opened: Result<crate::lexicon::Lexicon, crate::lexicon::LexiconError>,
+    ) -> EditorApp {
+        self.lexicon = LexiconPanel::new(opened);
+        self
+    }
+
+    /// The lexicon panel (its lexicon, results and the entry being edited).
+    pub fn lexicon_panel(&self) -> &LexiconPanel {
+        &self.lexicon
+    }
+
+    /// Loads a lexicon entry into the notation editor, unless that would lose unsaved edits.
+    fn open_entry(&mut self, entry: crate::lexicon::Entry) {
+        if self.session.is_modified() {
+            self.status = Some(StatusMessage {
+                text:
+                    "unsaved changes: save them (Ctrl+S) or undo them before opening another entry"
+                        .to_owned(),
+                is_error: true,
+            });
+            return;
+        }
+        match crate::lexicon::document_of(std::slice::from_ref(&entry)) {
+            Ok(document) => {
+                self.session = Session::from_document(document, None);
+                let read_only = if crate::app::panels::lexicon::is_gestural_only(&entry) {
+                    " (gestural SiGML: read-only)"
+                } else {
+                    ""
+                };
+                self.status = Some(StatusMessage {
+                    text: format!("editing lexicon entry {}{read_only}", entry.data.gloss),
+                    is_error: false,
+                });
+                self.lexicon.start_editing(entry);
+            }
+            Err(error) => {
+                self.status = Some(StatusMessage {
+                    text: error.to_string(),
+                    is_error: true,
+                });
+            }
+        }
+    }
+
+    /// Saves where the sign came from: its lexicon entry, or the session's file.
+    fn save_current(&mut self) {
+        if self.lexicon.editing().is_some() {
+            self.save_to_lexicon();
+        } else {
+            self.save();
+        }
+    }
+
+    /// Saves the edited sign into its lexicon entry (Ctrl+S when editing an entry).
+    fn save_to_lexicon(&mut self) {
+        let doc = self.session.current();
+        let (gloss, text) = (doc.gloss().to_owned(), doc.text().to_owned());
+        self.status = Some(match self.lexicon.save_editing(&gloss, &text) {
+            Ok(saved) => {
+                self.session.current_mut().mark_saved();
+                StatusMessage {
+                    text: format!(
+                        "saved {} to the lexicon (version {})",
+                        saved.data.gloss, saved.version
+                    ),
+                    is_error: false,
+                }
+            }
+            Err(message) => StatusMessage {
+                text: message,
+                is_error: true,
+            },
+        });
     }
 
     /// The signs being edited.
@@ -108,9 +192,12 @@ impl EditorApp {
     /// Undo/redo and file shortcuts. Undo is left to a focused text box (gloss, search), which
     /// has its own.
     fn handle_shortcuts(&mut self, ctx: &egui::Context) {
-        let text_box_focused = ctx
-            .memory(|m| m.focused())
-            .is_some_and(|id| id == gloss_id() || id == panels::palette::search_id());
+        let text_box_focused = ctx.memory(|m| m.focused()).is_some_and(|id| {
+            id == gloss_id()
+                || id == panels::palette::search_id()
+                || id == panels::lexicon::search_id()
+                || id == panels::lexicon::rename_id()
+        });
         if !text_box_focused {
             let redo = ctx
                 .input_mut(|i| i.consume_shortcut(&REDO) || i.consume_shortcut(&REDO_ALTERNATIVE));
@@ -126,7 +213,7 @@ impl EditorApp {
             self.save_as_dialog();
         }
         if ctx.input_mut(|i| i.consume_shortcut(&SAVE)) {
-            self.save();
+            self.save_current();
         }
         if ctx.input_mut(|i| i.consume_shortcut(&OPEN)) {
             self.open_dialog();
@@ -183,7 +270,7 @@ impl EditorApp {
                     .add(egui::Button::new("Save").shortcut_text(ui.ctx().format_shortcut(&SAVE)))
                     .clicked()
                 {
-                    self.save();
+                    self.save_current();
                 }
                 if ui
                     .add(
@@ -292,6 +379,12 @@ impl EditorApp {
     }
 
     fn signs_panel(&mut self, ui: &mut egui::Ui) {
+        if self.lexicon.is_shown() {
+            if let Some(LexiconAction::Open(entry)) = self.lexicon.show(ui) {
+                self.open_entry(*entry);
+            }
+            ui.separator();
+        }
         match panels::signs::show(ui, &self.session) {
             Some(SignsAction::Select(index)) => self.session.select_sign(index),
             Some(SignsAction::Add) => self.session.add_sign(),
@@ -331,6 +424,7 @@ impl EditorApp {
 
     fn problems_panel(&mut self, ui: &mut egui::Ui) {
         ui.heading("Problems");
+        panels::lexicon::show_problems(ui, self.lexicon.problems());
         let doc = self.session.current();
         let clicked = panels::problems::show(
             ui,

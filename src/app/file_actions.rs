@@ -98,6 +98,7 @@ impl EditorApp {
             Ok(session) => {
                 let count = session.signs().len();
                 self.session = session;
+                self.lexicon.stop_editing();
                 StatusMessage {
                     text: format!("opened {} ({count} signs)", path.display()),
                     is_error: false,
@@ -124,6 +125,7 @@ impl EditorApp {
             PendingDiscard::Open(path) => self.open_file(&path),
             PendingDiscard::NewFile => {
                 self.session = Session::new();
+                self.lexicon.stop_editing();
                 self.status = None;
             }
             PendingDiscard::Quit => {

@@ -23,8 +23,14 @@ pub use session::Session;
 /// at: the smallest common laptop screen, so every panel fits without scrolling.
 pub const WINDOW_SIZE: [f32; 2] = [1280.0, 800.0];
 
-/// Opens the editor window and runs it until it is closed.
-pub fn run(session: Session, options: EditorOptions) -> Result<(), eframe::Error> {
+/// Opens the editor window on `session` and, when given, the lexicon panel on what opening a
+/// lexicon gave (the lexicon, or the reason it could not be opened), and runs it until it is
+/// closed.
+pub fn run(
+    session: Session,
+    lexicon: Option<Result<crate::lexicon::Lexicon, crate::lexicon::LexiconError>>,
+    options: EditorOptions,
+) -> Result<(), eframe::Error> {
     let native = eframe::NativeOptions {
         renderer: eframe::Renderer::Wgpu,
         viewport: egui::ViewportBuilder::default()
@@ -36,6 +42,12 @@ pub fn run(session: Session, options: EditorOptions) -> Result<(), eframe::Error
     eframe::run_native(
         "signloom",
         native,
-        Box::new(move |cc| Ok(Box::new(EditorApp::new(&cc.egui_ctx, session, options)))),
+        Box::new(move |cc| {
+            let app = EditorApp::new(&cc.egui_ctx, session, options);
+            Ok(Box::new(match lexicon {
+                Some(opened) => app.with_lexicon(opened),
+                None => app,
+            }))
+        }),
     )
 }

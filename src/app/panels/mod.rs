@@ -1,6 +1,7 @@
 //! The editor's panels, one file each, and what they share: severity colours, the symbol
 //! tooltip and the drag-and-drop payload of the palette.
 
+pub mod lexicon;
 pub mod notation_field;
 pub mod palette;
 pub mod problems;

@@ -1,5 +1,5 @@
 //! The signs of the open file: gloss and notation of each, click to edit one, add a new one.
-//! (The lexicon panel joins this side of the window when the lexicon store lands.)
+//! The lexicon panel (`lexicon`) sits above it when a lexicon is open.
 
 use super::LIST_GLYPH_SIZE;
 use crate::app::fonts::hamnosys_font;

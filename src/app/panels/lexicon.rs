@@ -1,0 +1,463 @@
+//! The lexicon panel: search the open lexicon as you type (ranked, paged), open an entry into
+//! the notation editor, save it back with the store's conflict detection, create, duplicate,
+//! rename and delete entries (delete is undone through the store's restore), and browse and
+//! restore the selected entry's history. The panel owns the open [`Lexicon`].
+
+use super::{ERROR_COLOR, LIST_GLYPH_SIZE};
+use crate::app::fonts::hamnosys_font;
+use crate::lexicon::{
+    Entry, EntryData, EntryId, Hit, Lexicon, LexiconError, Page, Query, Revision,
+};
+use egui::{Id, RichText, Ui};
+
+/// Results fetched per page; "Show more" fetches the next. Fifty rows fill the panel a few
+/// times over, and the store answers a page of that size well within a frame.
+pub const PAGE_SIZE: usize = 50;
+
+/// Gloss given to an entry made with "New entry", to be renamed by the transcriber.
+const NEW_ENTRY_GLOSS: &str = "NEW";
+
+/// A problem with the lexicon, shown in the problems list.
+#[derive(Clone, Debug)]
+pub struct LexiconProblem {
+    /// What went wrong, as the store words it.
+    pub message: String,
+    /// For a save refused because someone else changed the entry: their version.
+    pub other_version: Option<Box<Entry>>,
+}
+
+impl From<LexiconError> for LexiconProblem {
+    fn from(error: LexiconError) -> LexiconProblem {
+        let other_version = match &error {
+            LexiconError::Conflict { current, .. } => Some(current.clone()),
+            _ => None,
+        };
+        LexiconProblem {
+            message: error.to_string(),
+            other_version,
+        }
+    }
+}
+
+/// What the user asked for in the panel that the editor must carry out.
+pub enum LexiconAction {
+    /// Edit this entry in the notation editor.
+    Open(Box<Entry>),
+}
+
+/// The search that produced the results shown, to know when to search again.
+#[derive(Clone, Debug, PartialEq, Eq)]
+struct Searched {
+    query: String,
+    limit: usize,
+    data_version: i64,
+}
+
+/// The lexicon panel's state.
+#[derive(Default)]
+pub struct LexiconPanel {
+    lexicon: Option<Lexicon>,
+    problems: Vec<LexiconProblem>,
+    query: String,
+    query_error: Option<String>,
+    limit: usize,
+    hits: Vec<Hit>,
+    total: usize,
+    searched: Option<Searched>,
+    selected: Option<EntryId>,
+    editing: Option<Entry>,
+    rename: String,
+    last_deletion: Option<(i64, String)>,
+    history: Option<(EntryId, Vec<Revision>)>,
+}
+
+impl LexiconPanel {
+    /// The panel on what opening a lexicon gave: the lexicon, or the store's reason it could
+    /// not be opened (shown as a problem; the editor works without a lexicon).
+    pub fn new(opened: Result<Lexicon, LexiconError>) -> LexiconPanel {
+        let mut panel = LexiconPanel {
+            limit: PAGE_SIZE,
+            ..LexiconPanel::default()
+        };
+        match opened {
+            Ok(lexicon) => panel.lexicon = Some(lexicon),
+            Err(error) => panel.problems.push(error.into()),
+        }
+        panel
+    }
+
+    /// True when the panel has anything to show (a lexicon, or why it could not be opened).
+    pub fn is_shown(&self) -> bool {
+        self.lexicon.is_some() || !self.problems.is_empty()
+    }
+
+    /// The open lexicon.
+    pub fn lexicon(&self) -> Option<&Lexicon> {
+        self.lexicon.as_ref()
+    }
+
+    /// Problems to list: opening failures, refused saves (with the other version).
+    pub fn problems(&self) -> &[LexiconProblem] {
+        &self.problems
+    }
+
+    /// The entry being edited in the notation editor, as it was read (its version is the
+    /// base of the next save).
+    pub fn editing(&self) -> Option<&Entry> {
+        self.editing.as_ref()
+    }
+
+    /// The notation editor moved to something else (a file): saves go to files again.
+    pub fn stop_editing(&mut self) {
+        self.editing = None;
+    }
+
+    /// The results of the last search, best first.
+    pub fn hits(&self) -> &[Hit] {
+        &self.hits
+    }
+
+    /// Marks `entry` as the one being edited.
+    pub fn start_editing(&mut self, entry: Entry) {
+        self.selected = Some(entry.id.clone());
+        self.rename = entry.data.gloss.clone();
+        self.editing = Some(entry);
+    }
+
+    /// True when the entry being edited is only gestural SiGML: it is shown, not saved.
+    pub fn editing_is_read_only(&self) -> bool {
+        self.editing.as_ref().is_some_and(is_gestural_only)
+    }
+
+    /// Saves `gloss` and `hamnosys` into the entry being edited, if the lexicon still has the
+    /// version it was read at. A conflict (or any failure) becomes a problem and nothing is
+    /// overwritten. Returns the entry as saved.
+    pub fn save_editing(&mut self, gloss: &str, hamnosys: &str) -> Result<Entry, String> {
+        let (Some(lexicon), Some(editing)) = (self.lexicon.as_mut(), self.editing.as_ref()) else {
+            return Err("no lexicon entry is being edited".to_owned());
+        };
+        if is_gestural_only(editing) {
+            return Err(format!(
+                "\"{}\" is a gestural SiGML sign; it is shown read-only",
+                editing.data.gloss
+            ));
+        }
+        let mut data: EntryData = editing.data.clone();
+        if data.hamnosys != hamnosys {
+            data.import_diagnostics.clear();
+        }
+        data.gloss = gloss.to_owned();
+        data.hamnosys = hamnosys.to_owned();
+        match lexicon.update_data(&editing.id, editing.version, data) {
+            Ok(saved) => {
+                self.problems.retain(|p| p.other_version.is_none());
+                self.start_editing(saved.clone());
+                self.searched = None;
+                Ok(saved)
+            }
+            Err(error) => {
+                let problem = LexiconProblem::from(error);
+                let message = problem.message.clone();
+                self.problems.push(problem);
+                Err(message)
+            }
+        }
+    }
+
+    /// Searches again if the text, the page or the lexicon changed since the last search.
+    fn refresh(&mut self) {
+        let Some(lexicon) = &self.lexicon else {
+            return;
+        };
+        let data_version = match lexicon.data_version() {
+            Ok(version) => version,
+            Err(error) => {
+                self.query_error = Some(error.to_string());
+                return;
+            }
+        };
+        let wanted = Searched {
+            query: self.query.clone(),
+            limit: self.limit,
+            data_version,
+        };
+        if self.searched.as_ref() == Some(&wanted) {
+            return;
+        }
+        let page = Page::first(self.limit);
+        let results = if self.query.trim().is_empty() {
+            lexicon.list(page)
+        } else {
+            Query::parse(&self.query).and_then(|query| lexicon.search(&query, page))
+        };
+        match results {
+            Ok(results) => {
+                self.hits = results.hits;
+                self.total = results.total;
+                self.query_error = None;
+            }
+            Err(error) => self.query_error = Some(error.to_string()),
+        }
+        self.searched = Some(wanted);
+    }
+
+    /// Runs a change on the lexicon; a failure becomes a problem.
+    fn change<T>(&mut self, f: impl FnOnce(&mut Lexicon) -> Result<T, LexiconError>) -> Option<T> {
+        let lexicon = self.lexicon.as_mut()?;
+        self.searched = None;
+        match f(lexicon) {
+            Ok(value) => Some(value),
+            Err(error) => {
+                self.problems.push(error.into());
+                None
+            }
+        }
+    }
+
+    /// Reads the entry `id` and asks the editor to open it.
+    fn open(&mut self, id: &EntryId) -> Option<LexiconAction> {
+        let entry = self.change(|lexicon| lexicon.get(id))?;
+        self.selected = Some(id.clone());
+        Some(LexiconAction::Open(Box::new(entry)))
+    }
+
+    /// Draws the panel.
+    pub fn show(&mut self, ui: &mut Ui) -> Option<LexiconAction> {
+        let mut action = None;
+        ui.horizontal(|ui| {
+            ui.heading("Lexicon");
+            if let Some(lexicon) = &self.lexicon {
+                ui.weak(file_name(lexicon));
+            }
+        });
+        if self.lexicon.is_none() {
+            ui.colored_label(ERROR_COLOR, "no lexicon open (see Problems)");
+            return None;
+        }
+        ui.horizontal(|ui| {
+            let label = ui.label("Find");
+            ui.add(
+                egui::TextEdit::singleline(&mut self.query)
+                    .id(search_id())
+                    .hint_text("gloss, tags, notes, notation")
+                    .desired_width(f32::INFINITY),
+            )
+            .labelled_by(label.id);
+        });
+        self.refresh();
+        if let Some(error) = &self.query_error {
+            ui.colored_label(ERROR_COLOR, error);
+        }
+        ui.weak(format!("{} of {} entries", self.hits.len(), self.total));
+        action = action.or(self.results(ui));
+        action = action.or(self.entry_actions(ui));
+        action
+    }
+
+    /// The scrolled list of results.
+    fn results(&mut self, ui: &mut Ui) -> Option<LexiconAction> {
+        let mut clicked = None;
+        let mut more = false;
+        egui::ScrollArea::vertical()
+            .id_salt("lexicon results")
+            .auto_shrink([false, true])
+            .max_height(ui.available_height() * 0.4)
+            .show(ui, |ui| {
+                for hit in &self.hits {
+                    let entry = &hit.entry;
+                    let selected = self.selected.as_ref() == Some(&entry.id);
+                    let response = ui
+                        .horizontal(|ui| {
+                            let label = ui.selectable_label(selected, &entry.gloss);
+                            ui.weak(entry.status.as_str());
+                            if entry.errors > 0 {
+                                ui.colored_label(ERROR_COLOR, counted(entry.errors, "error"));
+                            }
+                            label
+                        })
+                        .inner;
+                    if entry.hamnosys.is_empty() {
+                        ui.weak("gestural SiGML");
+                    } else {
+                        ui.label(
+                            RichText::new(&entry.hamnosys).font(hamnosys_font(LIST_GLYPH_SIZE)),
+                        );
+                    }
+                    if response.clicked() {
+                        clicked = Some(entry.id.clone());
+                    }
+                }
+                if self.hits.len() < self.total && ui.button("Show more").clicked() {
+                    more = true;
+                }
+            });
+        if more {
+            self.limit += PAGE_SIZE;
+        }
+        clicked.and_then(|id| self.open(&id))
+    }
+
+    /// New, duplicate, rename, delete, undo delete, history.
+    fn entry_actions(&mut self, ui: &mut Ui) -> Option<LexiconAction> {
+        let mut action = None;
+        ui.horizontal_wrapped(|ui| {
+            if ui.button("New entry").clicked() {
+                let created =
+                    self.change(|lexicon| lexicon.create(EntryData::new(NEW_ENTRY_GLOSS, "")));
+                if let Some(entry) = created {
+                    action = Some(LexiconAction::Open(Box::new(entry)));
+                }
+            }
+            let selected = self.selected.clone();
+            let has_selection = selected.is_some();
+            if ui
+                .add_enabled(has_selection, egui::Button::new("Duplicate"))
+                .clicked()
+                && let Some(id) = &selected
+            {
+                let copy = self.change(|lexicon| {
+                    let gloss = format!("{} copy", lexicon.get(id)?.data.gloss);
+                    lexicon.duplicate(id, &gloss)
+                });
+                if let Some(entry) = copy {
+                    action = Some(LexiconAction::Open(Box::new(entry)));
+                }
+            }
+            if ui
+                .add_enabled(has_selection, egui::Button::new("Delete"))
+                .clicked()
+                && let Some(id) = &selected
+            {
+                let deleted = self.change(|lexicon| {
+                    let entry = lexicon.get(id)?;
+                    let revision = lexicon.delete(id, entry.version)?;
+                    Ok((revision, entry.data.gloss))
+                });
+                if deleted.is_some() {
+                    self.last_deletion = deleted;
+                    self.selected = None;
+                    if self.editing.as_ref().is_some_and(|e| &e.id == id) {
+                        self.editing = None;
+                    }
+                }
+            }
+            if let Some((revision, gloss)) = self.last_deletion.clone()
+                && ui.button(format!("Undo delete of {gloss}")).clicked()
+                && let Some(entry) = self.change(|lexicon| lexicon.restore(revision))
+            {
+                self.last_deletion = None;
+                action = self.open(&entry.id);
+            }
+        });
+        if let Some(id) = self.selected.clone() {
+            ui.horizontal(|ui| {
+                let label = ui.label("Gloss of selected");
+                ui.add(
+                    egui::TextEdit::singleline(&mut self.rename)
+                        .id(rename_id())
+                        .desired_width(120.0),
+                )
+                .labelled_by(label.id);
+                if ui.button("Rename").clicked() {
+                    let gloss = self.rename.trim().to_owned();
+                    let renamed = self.change(|lexicon| {
+                        let version = lexicon.get(&id)?.version;
+                        lexicon.rename(&id, version, &gloss)
+                    });
+                    if let Some(entry) = renamed
+                        && self.editing.as_ref().is_some_and(|e| e.id == id)
+                    {
+                        action = Some(LexiconAction::Open(Box::new(entry)));
+                    }
+                }
+            });
+            action = action.or(self.history_view(ui, &id));
+        }
+        action
+    }
+
+    /// The selected entry's revisions, newest first, each restorable.
+    fn history_view(&mut self, ui: &mut Ui, id: &EntryId) -> Option<LexiconAction> {
+        let stale =
+            self.history.as_ref().is_none_or(|(shown, _)| shown != id) || self.searched.is_none();
+        if stale {
+            let revisions = self
+                .change(|lexicon| lexicon.history(id))
+                .unwrap_or_default();
+            self.history = Some((id.clone(), revisions));
+            self.refresh();
+        }
+        let mut restore = None;
+        egui::CollapsingHeader::new("History")
+            .id_salt("lexicon history")
+            .show(ui, |ui| {
+                let Some((_, revisions)) = &self.history else {
+                    return;
+                };
+                for revision in revisions {
+                    ui.horizontal(|ui| {
+                        ui.label(format!(
+                            "#{} {} v{} by {}",
+                            revision.number,
+                            revision.action.as_str(),
+                            revision.version,
+                            revision.author
+                        ));
+                        if revision.before.is_some() && ui.small_button("Restore").clicked() {
+                            restore = Some(revision.number);
+                        }
+                    });
+                }
+            });
+        let number = restore?;
+        let entry = self.change(|lexicon| lexicon.restore(number))?;
+        self.history = None;
+        self.open(&entry.id)
+    }
+}
+
+/// Draws the lexicon's problems (for the problems list), with the other version of a
+/// conflicting entry.
+pub fn show_problems(ui: &mut Ui, problems: &[LexiconProblem]) {
+    for problem in problems {
+        ui.colored_label(ERROR_COLOR, &problem.message);
+        if let Some(other) = &problem.other_version {
+            ui.horizontal(|ui| {
+                ui.label(format!("their version: {}", other.data.gloss));
+                ui.label(RichText::new(&other.data.hamnosys).font(hamnosys_font(LIST_GLYPH_SIZE)));
+            });
+        }
+    }
+}
+
+/// True for an entry known only as gestural SiGML (no HamNoSys to edit): shown read-only.
+pub fn is_gestural_only(entry: &Entry) -> bool {
+    entry.data.hamnosys.is_empty() && entry.data.unit_xml.is_some()
+}
+
+/// The lexicon's file name, for the heading.
+fn file_name(lexicon: &Lexicon) -> String {
+    lexicon
+        .path()
+        .file_name()
+        .map_or_else(String::new, |name| name.to_string_lossy().into_owned())
+}
+
+/// "1 error", "2 errors".
+fn counted(count: usize, noun: &str) -> String {
+    if count == 1 {
+        format!("1 {noun}")
+    } else {
+        format!("{count} {noun}s")
+    }
+}
+
+/// The search box's id (a text box: it keeps its own undo).
+pub fn search_id() -> Id {
+    Id::unique("signloom.lexicon.search")
+}
+
+/// The rename box's id (a text box: it keeps its own undo).
+pub fn rename_id() -> Id {
+    Id::unique("signloom.lexicon.rename")
+}
