@@ -251,3 +251,36 @@ fn a_lexicon_that_cannot_be_opened_is_a_problem_and_the_editor_still_works() {
     harness.run();
     assert_eq!(harness.state().session().current().len(), 1);
 }
+
+#[test]
+fn restoring_a_revision_from_the_history_puts_the_old_notation_back() {
+    let (_folder, path) = hearai_lexicon();
+    let id = id_of(&path, "NonDomFirst");
+    let original = Lexicon::open(&path).unwrap().get(&id).unwrap();
+    let mut harness = editor(&path);
+    open_entry(&mut harness, "NonDomFirst");
+    harness.get_by_label("hamflathand").click();
+    harness.run();
+    harness.key_press_modifiers(Modifiers::COMMAND, Key::S);
+    harness.run();
+    assert_ne!(
+        Lexicon::open(&path)
+            .unwrap()
+            .get(&id)
+            .unwrap()
+            .data
+            .hamnosys,
+        original.data.hamnosys
+    );
+    harness.get_by_label("History").click();
+    harness.run();
+    // The import cannot be restored (nothing before it); the edit can.
+    harness.get_by_label("Restore").click();
+    harness.run();
+    let restored = Lexicon::open(&path).unwrap().get(&id).unwrap();
+    assert_eq!(restored.data.hamnosys, original.data.hamnosys);
+    assert_eq!(
+        harness.state().session().current().text(),
+        original.data.hamnosys
+    );
+}

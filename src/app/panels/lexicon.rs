@@ -68,7 +68,8 @@ pub struct LexiconPanel {
     editing: Option<Entry>,
     rename: String,
     last_deletion: Option<(i64, String)>,
-    history: Option<(EntryId, Vec<Revision>)>,
+    /// The selected entry's revisions, and the lexicon's data version they were read at.
+    history: Option<(EntryId, i64, Vec<Revision>)>,
 }
 
 impl LexiconPanel {
@@ -153,6 +154,7 @@ impl LexiconPanel {
                 self.problems.retain(|p| p.other_version.is_none());
                 self.start_editing(saved.clone());
                 self.searched = None;
+                self.history = None;
                 Ok(saved)
             }
             Err(error) => {
@@ -205,6 +207,7 @@ impl LexiconPanel {
     fn change<T>(&mut self, f: impl FnOnce(&mut Lexicon) -> Result<T, LexiconError>) -> Option<T> {
         let lexicon = self.lexicon.as_mut()?;
         self.searched = None;
+        self.history = None;
         match f(lexicon) {
             Ok(value) => Some(value),
             Err(error) => {
@@ -378,20 +381,26 @@ impl LexiconPanel {
 
     /// The selected entry's revisions, newest first, each restorable.
     fn history_view(&mut self, ui: &mut Ui, id: &EntryId) -> Option<LexiconAction> {
-        let stale =
-            self.history.as_ref().is_none_or(|(shown, _)| shown != id) || self.searched.is_none();
-        if stale {
-            let revisions = self
-                .change(|lexicon| lexicon.history(id))
-                .unwrap_or_default();
-            self.history = Some((id.clone(), revisions));
-            self.refresh();
+        let data_version = self.searched.as_ref().map_or(0, |s| s.data_version);
+        let stale = self
+            .history
+            .as_ref()
+            .is_none_or(|(shown, version, _)| shown != id || *version != data_version);
+        if stale && let Some(lexicon) = &self.lexicon {
+            let revisions = match lexicon.history(id) {
+                Ok(revisions) => revisions,
+                Err(error) => {
+                    self.problems.push(error.into());
+                    Vec::new()
+                }
+            };
+            self.history = Some((id.clone(), data_version, revisions));
         }
         let mut restore = None;
         egui::CollapsingHeader::new("History")
             .id_salt("lexicon history")
             .show(ui, |ui| {
-                let Some((_, revisions)) = &self.history else {
+                let Some((_, _, revisions)) = &self.history else {
                     return;
                 };
                 for revision in revisions {
