@@ -32,6 +32,6 @@ pub use fold::fold;
 pub use history::{Action, Revision};
 pub use query::{NotationCriterion, Query, Role};
 pub use schema::LATEST_VERSION;
-pub use search::{EntrySummary, Hit, MatchKind, Page, SearchResults};
+pub use search::{EntrySummary, Hit, MatchKind, Page, SearchResults, TOTAL_COUNT_CAP};
 pub use starter::{FirstRun, STARTER_SIGML, default_lexicon_path, open_or_install_starter};
 pub use store::Lexicon;

@@ -12,7 +12,10 @@
 //! folded-gloss index (a covering index, so no entry row is read) and the tag index; single
 //! symbols and pairs use the symbol posting table (`entry_symbol`), which also holds the
 //! symbols a gestural sign's attributes name, so handshape/location/movement filters find
-//! gestural signs too (a symbol *sequence* needs HamNoSys text).
+//! gestural signs too (a symbol *sequence* needs HamNoSys text). A page is filled one rank
+//! tier at a time, each with its own `LIMIT`/`OFFSET` in gloss order (the exact and prefix
+//! tiers by a `gloss_fold` range), so a page of 50 never ranks every match of a broad search;
+//! the total is counted only up to [`TOTAL_COUNT_CAP`].
 
 use super::entry::{EntryId, Status, Timestamp};
 use super::error::LexiconError;
@@ -25,6 +28,12 @@ use rusqlite::types::Value;
 /// The trigram tokenizer indexes sequences of this many characters; shorter needles cannot
 /// use the full-text index (SQLite FTS5 documentation, "The Trigram Tokenizer").
 const TRIGRAM: usize = 3;
+
+/// Matches are counted up to this many; past it [`SearchResults::total`] says "at least this
+/// many". A result list shows "1–50 of 1,000+" as well as an exact figure would, and counting
+/// every one of tens of thousands of matches of a one-letter search costs more than the page
+/// (issue 7: a page within 10 ms on a 100,000-entry lexicon).
+pub const TOTAL_COUNT_CAP: usize = 1_000;
 
 /// Which part of a page of results is wanted.
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
@@ -42,7 +51,7 @@ impl Page {
     }
 }
 
-/// Why an entry was found, in rank order.
+/// Why an entry was found, in rank order (the discriminant is the SQL rank).
 #[derive(Clone, Copy, Debug, PartialEq, Eq, PartialOrd, Ord)]
 pub enum MatchKind {
     /// The gloss is the text.
@@ -66,18 +75,9 @@ pub enum MatchKind {
 }
 
 impl MatchKind {
-    fn from_rank(rank: i64) -> MatchKind {
-        match rank {
-            0 => MatchKind::GlossExact,
-            1 => MatchKind::GlossPrefix,
-            2 => MatchKind::GlossSubstring,
-            3 => MatchKind::Tag,
-            4 => MatchKind::Notes,
-            5 => MatchKind::NotationExact,
-            6 => MatchKind::NotationPrefix,
-            7 => MatchKind::Notation,
-            _ => MatchKind::Listed,
-        }
+    /// The value the SQL rank expression gives entries of this kind.
+    fn rank(self) -> i64 {
+        self as i64
     }
 }
 
@@ -114,8 +114,11 @@ pub struct Hit {
 /// One page of results.
 #[derive(Clone, Debug, PartialEq, Eq)]
 pub struct SearchResults {
-    /// How many entries match in all (for "1–50 of 1,234").
+    /// How many entries match in all (for "1–50 of 1,234"), counted up to
+    /// [`TOTAL_COUNT_CAP`]: when more match, this is the cap and `total_is_exact` is false.
     pub total: usize,
+    /// Whether `total` is the exact number of matches (false: at least `total` match).
+    pub total_is_exact: bool,
     /// The page asked for, best first.
     pub hits: Vec<Hit>,
 }
@@ -169,30 +172,97 @@ impl Lexicon {
         } else {
             format!("WHERE {}", conditions.join(" AND "))
         };
-        let total = self.count_matching(&where_clause, &sql.values)?;
+        let counted = self.count_matching(&where_clause, &sql.values)?;
         let rank = rank_expression(&mut sql, &text, text_condition.as_deref(), notation);
-        let order = if rank.is_empty() {
-            "e.gloss_fold, e.num".to_string()
+        let tiers = rank_tiers(text_condition.is_some(), notation);
+        let mut hits = Vec::with_capacity(page.limit.min(counted));
+        let mut skip = page.offset;
+        for tier in tiers {
+            let wanted = page.limit - hits.len();
+            if wanted == 0 {
+                break;
+            }
+            let mut tier_sql = Sql {
+                values: sql.values.clone(),
+            };
+            let condition = tier_condition(&mut tier_sql, &rank, &text, tier);
+            let tier_where = match (where_clause.is_empty(), condition.is_empty()) {
+                (_, true) => where_clause.clone(),
+                (true, false) => format!("WHERE {condition}"),
+                (false, false) => format!("{where_clause} AND {condition}"),
+            };
+            let tier_values = tier_sql.values.clone();
+            let found = self.tier_page(&mut tier_sql, &tier_where, tier, skip, wanted)?;
+            if found.is_empty() && skip > 0 {
+                // The whole tier lies before the page: skip past it without ranking it.
+                skip -= self.count_up_to(&tier_where, &tier_values, skip)?;
+            } else {
+                skip = 0;
+            }
+            hits.extend(found);
+        }
+        let total = if counted > TOTAL_COUNT_CAP {
+            TOTAL_COUNT_CAP
         } else {
-            "rank, e.gloss_fold, e.num".to_string()
+            counted
         };
-        let rank_column = if rank.is_empty() {
-            "8".to_string()
-        } else {
-            rank
-        };
-        let limit = sql.bind(page.limit as i64);
-        let offset = sql.bind(page.offset as i64);
+        let total_is_exact = counted <= TOTAL_COUNT_CAP;
+        Ok(SearchResults {
+            total,
+            total_is_exact,
+            hits,
+        })
+    }
+
+    /// Every entry, in gloss order, one page at a time.
+    pub fn list(&self, page: Page) -> Result<SearchResults, LexiconError> {
+        self.search(&Query::default(), page)
+    }
+
+    /// How many entries match, counting no further than one past [`TOTAL_COUNT_CAP`].
+    fn count_matching(&self, where_clause: &str, values: &[Value]) -> Result<usize, LexiconError> {
+        self.count_up_to(where_clause, values, TOTAL_COUNT_CAP + 1)
+    }
+
+    /// How many entries satisfy `where_clause`, stopping at `cap`.
+    fn count_up_to(
+        &self,
+        where_clause: &str,
+        values: &[Value],
+        cap: usize,
+    ) -> Result<usize, LexiconError> {
+        let statement_text =
+            format!("SELECT count(*) FROM (SELECT 1 FROM entry e {where_clause} LIMIT {cap})");
+        self.connection
+            .prepare_cached(&statement_text)
+            .and_then(|mut statement| {
+                statement.query_row(params_from_iter(values.iter()), |row| row.get::<_, i64>(0))
+            })
+            .map(|n| n as usize)
+            .map_err(|error| self.sql_error(error))
+    }
+
+    /// Up to `limit` entries of one rank tier, after skipping `offset` of them, in gloss order.
+    fn tier_page(
+        &self,
+        sql: &mut Sql,
+        where_clause: &str,
+        tier: MatchKind,
+        offset: usize,
+        limit: usize,
+    ) -> Result<Vec<Hit>, LexiconError> {
+        let limit = sql.bind(limit as i64);
+        let offset = sql.bind(offset as i64);
         let statement_text = format!(
             "SELECT e.id, e.gloss, e.hamnosys, e.status, json_array_length(e.diagnostics), \
-             e.error_count, e.version, e.modified, {rank_column} AS rank \
-             FROM entry e {where_clause} ORDER BY {order} LIMIT {limit} OFFSET {offset}"
+             e.error_count, e.version, e.modified \
+             FROM entry e {where_clause} ORDER BY e.gloss_fold, e.num LIMIT {limit} OFFSET {offset}"
         );
         let mut statement = self
             .connection
             .prepare_cached(&statement_text)
             .map_err(|error| self.sql_error(error))?;
-        let hits = statement
+        statement
             .query_map(params_from_iter(sql.values.iter()), |row| {
                 let status: String = row.get(3)?;
                 Ok(Hit {
@@ -206,29 +276,71 @@ impl Lexicon {
                         version: row.get(6)?,
                         modified: Timestamp(row.get(7)?),
                     },
-                    matched: MatchKind::from_rank(row.get(8)?),
+                    matched: tier,
                 })
             })
             .and_then(|rows| rows.collect::<rusqlite::Result<Vec<Hit>>>())
-            .map_err(|error| self.sql_error(error))?;
-        Ok(SearchResults { total, hits })
-    }
-
-    /// Every entry, in gloss order, one page at a time.
-    pub fn list(&self, page: Page) -> Result<SearchResults, LexiconError> {
-        self.search(&Query::default(), page)
-    }
-
-    fn count_matching(&self, where_clause: &str, values: &[Value]) -> Result<usize, LexiconError> {
-        let statement_text = format!("SELECT count(*) FROM entry e {where_clause}");
-        self.connection
-            .prepare_cached(&statement_text)
-            .and_then(|mut statement| {
-                statement.query_row(params_from_iter(values.iter()), |row| row.get::<_, i64>(0))
-            })
-            .map(|n| n as usize)
             .map_err(|error| self.sql_error(error))
     }
+}
+
+/// The rank tiers a query's matches fall in, best first (see the module documentation).
+fn rank_tiers(has_text: bool, notation: &str) -> Vec<MatchKind> {
+    use MatchKind::*;
+    match (has_text, notation.is_empty()) {
+        (true, true) => vec![GlossExact, GlossPrefix, GlossSubstring, Tag, Notes],
+        (true, false) => vec![
+            GlossExact,
+            GlossPrefix,
+            GlossSubstring,
+            Tag,
+            Notes,
+            Notation,
+        ],
+        (false, false) => vec![NotationExact, NotationPrefix, Notation],
+        (false, true) => vec![Listed],
+    }
+}
+
+/// The condition picking the entries of one tier out of all matches: the rank expression, plus
+/// for the gloss tiers an equivalent condition the `gloss_fold` index can answer, so that the
+/// tier is found by an index lookup rather than by ranking every match.
+fn tier_condition(sql: &mut Sql, rank: &str, text: &str, tier: MatchKind) -> String {
+    if rank.is_empty() {
+        return String::new();
+    }
+    let mut condition = format!("({rank}) = {}", sql.bind(tier.rank()));
+    match tier {
+        MatchKind::GlossExact => {
+            let needle = sql.bind(text.to_string());
+            condition.push_str(&format!(" AND e.gloss_fold = {needle}"));
+        }
+        MatchKind::GlossPrefix => {
+            let needle = sql.bind(text.to_string());
+            condition.push_str(&format!(" AND e.gloss_fold >= {needle}"));
+            if let Some(after) = prefix_successor(text) {
+                let after = sql.bind(after);
+                condition.push_str(&format!(" AND e.gloss_fold < {after}"));
+            }
+        }
+        _ => {}
+    }
+    condition
+}
+
+/// The least string greater than every string starting with `prefix` (in SQLite's binary
+/// order, which for UTF-8 is code point order): `prefix` with its last character raised by
+/// one. `None` when no such string exists (the prefix ends in the last code point).
+fn prefix_successor(prefix: &str) -> Option<String> {
+    let mut chars: Vec<char> = prefix.chars().collect();
+    while let Some(last) = chars.pop() {
+        let raised = (u32::from(last) + 1..=u32::from(char::MAX)).find_map(char::from_u32);
+        if let Some(raised) = raised {
+            chars.push(raised);
+            return Some(chars.into_iter().collect());
+        }
+    }
+    None
 }
 
 /// Entries whose folded gloss, tags or notes contain the folded `text`.

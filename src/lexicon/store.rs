@@ -1,9 +1,16 @@
 //! Opening a lexicon file safely, and reading entries from it.
 //!
 //! A file is checked before anything is written to it: it must be SQLite, carry the lexicon
-//! mark (or be new and empty), have a schema this build knows, and pass `PRAGMA quick_check`.
-//! Only then is WAL mode set and the schema migrated. A file that fails any check is refused
-//! unchanged with its own [`LexiconError`].
+//! mark (or be new and empty), have a schema this build knows, and pass `PRAGMA quick_check`
+//! on every table that holds the transcriber's data (entries, tags, symbols, revisions,
+//! autosave) and their indexes. Only then is WAL mode set and the schema migrated. A file that
+//! fails any check is refused unchanged with its own [`LexiconError`].
+//!
+//! The full-text index (`entry_text` and its shadow tables) is left out of the check at open:
+//! it is most of the file, so checking it made opening a 100,000-entry lexicon take a second
+//! (issue 7 asks for 200 ms), and it holds nothing that is not also in `entry`. It is checked
+//! with everything else by [`Lexicon::integrity_check`] and by the quick check an import runs
+//! before it writes ([`Lexicon::quick_check`]).
 
 use super::entry::{Entry, EntryId};
 use super::error::LexiconError;
@@ -21,6 +28,9 @@ const BUSY_TIMEOUT: Duration = Duration::from_secs(3);
 /// SQLite's page cache for one connection, in KiB (negative `cache_size` means KiB). 16 MiB
 /// keeps the search indexes of a 100,000-entry lexicon in memory.
 const CACHE_KIB: i64 = 16 * 1024;
+
+/// The full-text index (schema migration 1); its shadow tables are named `entry_text_*`.
+const FULL_TEXT_TABLE: &str = "entry_text";
 
 /// An open lexicon: one SQLite file. Several `Lexicon`s (in one process or several) may have
 /// the same file open; each sees the others' committed changes.
@@ -129,6 +139,13 @@ impl Lexicon {
             .map_err(|error| self.sql_error(error))
     }
 
+    /// Runs SQLite's `PRAGMA quick_check` over the whole file, the full-text index included
+    /// (the check made on opening leaves that index out): `Ok` when the file is sound,
+    /// otherwise [`LexiconError::Corrupt`] with SQLite's report.
+    pub fn quick_check(&self) -> Result<(), LexiconError> {
+        run_check(&self.connection, &self.path, "quick_check")
+    }
+
     /// Runs SQLite's full `PRAGMA integrity_check` (slower than the check made on opening):
     /// `Ok` when the file is sound, otherwise [`LexiconError::Corrupt`] with SQLite's report.
     pub fn integrity_check(&self) -> Result<(), LexiconError> {
@@ -178,7 +195,27 @@ fn check_before_writing(
             supported: LATEST_VERSION,
         });
     }
-    run_check(connection, path, "quick_check")
+    for table in data_tables(connection, path)? {
+        run_check(connection, path, &format!("quick_check(\"{table}\")"))?;
+    }
+    Ok(())
+}
+
+/// The ordinary tables of the file, leaving out the full-text index (the virtual table and
+/// its shadow tables, all named after it) and SQLite's own tables.
+fn data_tables(connection: &Connection, path: &Path) -> Result<Vec<String>, LexiconError> {
+    let sql = |error| LexiconError::from_sqlite(path, error);
+    let mut statement = connection
+        .prepare(
+            "SELECT name FROM sqlite_schema WHERE type = 'table' AND sql NOT LIKE 'CREATE VIRTUAL%' \
+             AND name NOT LIKE ?1 ESCAPE '\\' AND name NOT LIKE 'sqlite\\_%' ESCAPE '\\' ORDER BY name",
+        )
+        .map_err(sql)?;
+    let tables = statement
+        .query_map([format!("{}\\_%", FULL_TEXT_TABLE)], |row| row.get(0))
+        .and_then(|rows| rows.collect())
+        .map_err(sql)?;
+    Ok(tables)
 }
 
 /// Runs `quick_check` or `integrity_check`; anything but a single `ok` row is corruption.

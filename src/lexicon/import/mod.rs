@@ -123,13 +123,16 @@ impl Lexicon {
         Ok(report)
     }
 
-    /// Imports signs already read, in one transaction (all or nothing).
+    /// Imports signs already read, in one transaction (all or nothing). The whole file, its
+    /// full-text index included, is quick-checked first: a batch write into a damaged index
+    /// would spread the damage.
     pub fn import_signs(
         &mut self,
         signs: Vec<IncomingSign>,
         duplicates: Duplicates,
         progress: &mut dyn FnMut(ImportProgress),
     ) -> Result<ImportReport, LexiconError> {
+        self.quick_check()?;
         let author = self.author.clone();
         let total = signs.len();
         let mut ids = Vec::with_capacity(total);
