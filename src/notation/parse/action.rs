@@ -1,13 +1,14 @@
 //! Rules for actions: `act1`/`act2` (groups, splits, non-manual units, targets), `act0`
 //! movements with their modifiers, replacement, and repetitions.
 
+use super::classes::*;
 use super::cursor::{Cursor, Expected, NoMatch, Rule};
 use super::hand::{self, BETWEEN, PAREND, PLUS};
 use super::location::{self, SEQ_BEGIN, SEQ_END};
 use super::repetition;
 use crate::notation::ast::*;
 use crate::notation::tokens::Class;
-use crate::notation::values::{Digit, Direction, EllipseDirection, Size};
+use crate::notation::values::{Direction, EllipseDirection, Size};
 
 pub(super) const MOVEMENT: Expected = Expected::named("a movement");
 pub(super) const SIZE: Expected = Expected::named("a size (`hamsmallmod`, `hamlargemod`)");
@@ -41,20 +42,6 @@ const NOMOTION: Expected = Expected::named("`hamnomotion`");
 pub(super) fn pick_size(c: Class) -> Option<Size> {
     match c {
         Class::Size(s) => Some(s),
-        _ => None,
-    }
-}
-
-fn digit(c: Class) -> Option<Digit> {
-    match c {
-        Class::Digit(d) => Some(d),
-        _ => None,
-    }
-}
-
-fn clock(c: Class) -> Option<Direction> {
-    match c {
-        Class::Clock(d) => Some(d),
         _ => None,
     }
 }

@@ -1,10 +1,11 @@
 //! Rules for hand configurations: `hand1`, `hand2`, `shape1`, `base`, `fingerspec`, `ext1`,
 //! `palm1` and their per-hand `( a + b )` forms.
 
+use super::classes::*;
 use super::cursor::{Cursor, Expected, Rule};
 use crate::notation::ast::*;
 use crate::notation::tokens::Class;
-use crate::notation::values::{Bending, Digit, Direction, FingerPart, ThumbPosition};
+use crate::notation::values::Digit;
 
 pub(super) const HANDSHAPE: Expected = Expected::named("a handshape");
 pub(super) const EXTENDED: Expected = Expected::named("an extended-finger direction");
@@ -30,52 +31,6 @@ const SECOND_SHAPE: Expected = Expected::with_rule(
     "a second handshape",
     "`hambetween` in a handshape must be followed by a second handshape",
 );
-
-fn digit(c: Class) -> Option<Digit> {
-    match c {
-        Class::Digit(d) => Some(d),
-        _ => None,
-    }
-}
-
-fn finger(c: Class) -> Option<Digit> {
-    digit(c).filter(|d| *d != Digit::Thumb)
-}
-
-fn bending(c: Class) -> Option<Bending> {
-    match c {
-        Class::Bend(b) => Some(b),
-        _ => None,
-    }
-}
-
-fn finger_part(c: Class) -> Option<FingerPart> {
-    match c {
-        Class::FingerPart(p) => Some(p),
-        _ => None,
-    }
-}
-
-fn thumb_position(c: Class) -> Option<ThumbPosition> {
-    match c {
-        Class::ThumbMod(t) => Some(t),
-        _ => None,
-    }
-}
-
-fn ext_direction(c: Class) -> Option<Direction> {
-    match c {
-        Class::ExtFinger(d) => Some(d),
-        _ => None,
-    }
-}
-
-fn palm_direction(c: Class) -> Option<Direction> {
-    match c {
-        Class::Palm(d) => Some(d),
-        _ => None,
-    }
-}
 
 /// `( a + b )` around any per-hand value.
 pub(super) fn split<'t, T>(

@@ -1,11 +1,12 @@
 //! Rules for locations: `loc1`, `loc2`, body/arm/hand levels, contact, co-reference and
 //! constellations.
 
+use super::classes::*;
 use super::cursor::{Cursor, Expected, NoMatch, Rule};
 use super::hand::{BETWEEN, ETC, PARBEGIN, PAREND, PLUS, split};
 use crate::notation::ast::*;
 use crate::notation::tokens::Class;
-use crate::notation::values::{Bending, ContactKind, Digit, FingerPart, Side};
+use crate::notation::values::{Bending, ContactKind};
 
 pub(super) const LOCATION: Expected = Expected::named("a location");
 const SITE: Expected = Expected::named("a body site");
@@ -29,35 +30,6 @@ const CONTACT_KIND: Expected = Expected::with_rule(
     "a contact kind",
     "a contact bracket `[ … ]` starts with `hamclose`, `hamtouch`, `haminterlock` or `hamcross`",
 );
-
-fn side(c: Class) -> Option<Side> {
-    match c {
-        Class::Side(s) => Some(s),
-        _ => None,
-    }
-}
-
-fn digit(c: Class) -> Option<Digit> {
-    match c {
-        Class::Digit(d) => Some(d),
-        _ => None,
-    }
-}
-
-fn finger_part(c: Class) -> Option<FingerPart> {
-    match c {
-        Class::FingerPart(f) => Some(f),
-        _ => None,
-    }
-}
-
-fn surface(c: Class) -> Option<Surface> {
-    match c {
-        Class::HandPart(crate::notation::values::HandPart::Palm) => Some(Surface::Palmar),
-        Class::HandPart(crate::notation::values::HandPart::HandBack) => Some(Surface::Dorsal),
-        _ => None,
-    }
-}
 
 fn contact_kind(allowed: &'static [ContactKind]) -> impl Fn(Class) -> Option<ContactKind> {
     move |c| match c {

@@ -9,6 +9,7 @@
 //! movement so that one error does not hide the next.
 
 mod action;
+mod classes;
 mod cursor;
 mod extra;
 mod hand;
