@@ -2,7 +2,8 @@
 //! backtracking, and the record of what was expected at the furthest point reached (from
 //! which error messages are made).
 
-use crate::notation::ast::Leaf;
+use super::hand::BETWEEN;
+use crate::notation::ast::{Between, Leaf};
 use crate::notation::diagnostic::{Diagnostic, Span};
 use crate::notation::tokens::{Class, Token};
 use crate::notation::values::ContactKind;
@@ -154,6 +155,19 @@ impl<'t> Cursor<'t> {
     /// Runs an optional `rule`: `None` (and the cursor unchanged) when it does not match.
     pub fn optional<T>(&mut self, rule: impl FnOnce(&mut Cursor<'t>) -> Rule<T>) -> Option<T> {
         self.attempt(rule).ok()
+    }
+
+    /// `[ BETWEEN x ]`: an optional `hambetween` followed by a second value read by `second`
+    /// (handshapes, directions, palm orientations and locations all take this form).
+    pub fn between<T>(
+        &mut self,
+        second: impl FnOnce(&mut Cursor<'t>) -> Rule<T>,
+    ) -> Option<Between<T>> {
+        self.optional(|p| {
+            let marker = p.need_class(BETWEEN, Class::Between)?;
+            let second = second(p)?;
+            Ok(Between { marker, second })
+        })
     }
 
     /// The span of the token at a cursor position (an empty span after the last one).

@@ -130,11 +130,7 @@ pub(super) fn orientation(p: &mut Cursor) -> Rule<Orientation> {
 pub(super) fn handshape(p: &mut Cursor) -> Rule<Handshape> {
     let start = p.pos;
     let base = base_shape(p)?;
-    let between = p.optional(|p| {
-        let marker = p.need_class(BETWEEN, Class::Between)?;
-        let second = base_shape(p).inspect_err(|_| p.expect(SECOND_SHAPE))?;
-        Ok(Between { marker, second })
-    });
+    let between = p.between(|p| base_shape(p).inspect_err(|_| p.expect(SECOND_SHAPE)));
     let fingers = finger_spec(p);
     Ok(Handshape {
         span: p.span_from(start),
@@ -269,11 +265,7 @@ fn large() -> Class {
 pub(super) fn extended_finger(p: &mut Cursor) -> Rule<ExtendedFinger> {
     let start = p.pos;
     let direction = ext_dir(p)?;
-    let between = p.optional(|p| {
-        let marker = p.need_class(BETWEEN, Class::Between)?;
-        let second = ext_dir(p)?;
-        Ok(Between { marker, second })
-    });
+    let between = p.between(|p| ext_dir(p));
     let relative = p.take_class(RELATIVE, Class::OriRelative);
     Ok(ExtendedFinger {
         span: p.span_from(start),
@@ -305,11 +297,7 @@ fn ext_dir(p: &mut Cursor) -> Rule<ExtDirection> {
 pub(super) fn palm(p: &mut Cursor) -> Rule<Palm> {
     let start = p.pos;
     let direction = p.need(PALM, palm_direction)?;
-    let between = p.optional(|p| {
-        let marker = p.need_class(BETWEEN, Class::Between)?;
-        let second = p.need(PALM, palm_direction)?;
-        Ok(Between { marker, second })
-    });
+    let between = p.between(|p| p.need(PALM, palm_direction));
     let etc = match between {
         None => p.take_class(ETC, Class::Etc),
         Some(_) => None,

@@ -262,11 +262,7 @@ fn hand_site(p: &mut Cursor) -> Rule<HandSite> {
 pub(super) fn hand_location(p: &mut Cursor) -> Rule<HandLocation> {
     let start = p.pos;
     let site = hand_level(p)?;
-    let between = p.optional(|p| {
-        let marker = p.need_class(BETWEEN, Class::Between)?;
-        let second = hand_level(p)?;
-        Ok(Between { marker, second })
-    });
+    let between = p.between(|p| hand_level(p));
     let contact = contact(p, HAND_CONTACTS);
     Ok(HandLocation {
         span: p.span_from(start),
