@@ -7,32 +7,9 @@
 use super::keyword::keyword_enum;
 use std::fmt;
 
-/// Up or down component of a direction.
-#[derive(Clone, Copy, Debug, PartialEq, Eq, Hash)]
-pub enum Vertical {
-    /// `u`
-    Up,
-    /// `d`
-    Down,
-}
-
-/// Away from or towards the signer's body.
-#[derive(Clone, Copy, Debug, PartialEq, Eq, Hash)]
-pub enum Sagittal {
-    /// `o`: away from the signer.
-    Out,
-    /// `i`: towards the signer.
-    In,
-}
-
-/// Left or right component (the signer's left/right unless an `abs_*` flag says otherwise).
-#[derive(Clone, Copy, Debug, PartialEq, Eq, Hash)]
-pub enum Lateral {
-    /// `l`
-    Left,
-    /// `r`
-    Right,
-}
+/// The three components are the notation's own: a direction means the same in HamNoSys and in
+/// gestural SiGML.
+pub use crate::notation::values::{Lateral, Sagittal, Vertical};
 
 /// One of the 26 directions of space (the cube's faces, edges and corners around the hand).
 ///

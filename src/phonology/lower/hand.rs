@@ -182,24 +182,9 @@ pub(super) fn palm_config(palm: &Palm) -> HandConfig {
     }
 }
 
-/// The notation's direction as the model's (same three components).
+/// The notation's direction as the model's (the components are shared types).
 pub(super) fn direction(value: crate::notation::values::Direction) -> Direction {
-    use crate::notation::values as n;
-    use crate::phonology::direction as p;
-    Direction::new(
-        value.vertical.map(|v| match v {
-            n::Vertical::Up => p::Vertical::Up,
-            n::Vertical::Down => p::Vertical::Down,
-        }),
-        value.sagittal.map(|v| match v {
-            n::Sagittal::Out => p::Sagittal::Out,
-            n::Sagittal::In => p::Sagittal::In,
-        }),
-        value.lateral.map(|v| match v {
-            n::Lateral::Left => p::Lateral::Left,
-            n::Lateral::Right => p::Lateral::Right,
-        }),
-    )
+    Direction::new(value.vertical, value.sagittal, value.lateral)
 }
 
 /// A handshape: base form and modifiers, the "between" second form, and the finger
