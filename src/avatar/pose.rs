@@ -32,6 +32,19 @@ impl Pose {
         self.rotations[joint.0] = rotation.normalize();
     }
 
+    /// Sets every rotation to the shortest-arc interpolation from `a` (fraction 0) to `b`
+    /// (fraction 1), two poses of the same skeleton; the root position is left alone.
+    pub fn blend_from(&mut self, a: &Pose, b: &Pose, fraction: f32) {
+        for ((out, from), to) in self
+            .rotations
+            .iter_mut()
+            .zip(&a.rotations)
+            .zip(&b.rotations)
+        {
+            *out = from.slerp(*to, fraction);
+        }
+    }
+
     /// All local rotations, in joint order.
     pub fn rotations(&self) -> &[Quat] {
         &self.rotations

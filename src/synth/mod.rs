@@ -7,6 +7,7 @@
 //! arm and hand written into the avatar's pose), hand [`orientation`] from the notated directions and [`handshape`] joint angles from the HamNoSys tables and the
 //! hand's geometry.
 
+pub mod animation;
 pub mod arm;
 pub mod controller;
 pub mod handshape;
@@ -17,6 +18,7 @@ pub mod rotation;
 pub mod side;
 pub mod time_course;
 
+pub use animation::{Animation, SignTiming, SynthWarning, TargetMark, WarningKind};
 pub use controller::{
     ControllerError, ControllerParams, ScalarState, StepCoefficients, VectorState,
 };
