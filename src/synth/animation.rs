@@ -3,10 +3,10 @@
 //! editor's overlays), and the synthesis warnings. The editor's preview, `signloom animate`,
 //! `signloom render` and the metrics all read this one type.
 
-use glam::Vec3;
+use glam::{Quat, Vec3};
 
 use super::side::Side;
-use crate::avatar::Pose;
+use crate::avatar::{JointId, Pose};
 use crate::notation::Span;
 
 /// One sign's part of an animation.
@@ -34,6 +34,14 @@ pub struct TargetMark {
     pub time: f32,
     /// Where, in world coordinates (m).
     pub position: Vec3,
+    /// The notated hand part (fingertip, palm, …) that should be there: a point fixed in
+    /// this joint's frame…
+    pub hand_joint: JointId,
+    /// …at this offset from the joint's centre, in the joint's rest-aligned frame (m).
+    pub hand_offset: Vec3,
+    /// The hand's wanted world rotation (from rest) at that moment, when the notation fixes
+    /// it: the reference for palm and finger-direction errors.
+    pub hand_rotation: Option<Quat>,
     /// Distance from the site the notation asks for (m): 0 for touch, the avatar's contact
     /// distance for close, and so on.
     pub wanted_distance: f32,
@@ -182,7 +190,6 @@ impl Animation {
 mod tests {
     use super::*;
     use crate::avatar::{Avatar, default_avatar};
-    use glam::Quat;
 
     fn two_frame_animation() -> (Avatar, Animation) {
         let avatar = default_avatar();
