@@ -26,7 +26,7 @@ pub use joints::{BEND_NAMES, BendCode, THUMB_NAMES, ThumbCode};
 pub use location::{
     BodyArmLocation, BodySite, Contact, HandConstellation, HandLocation, HandSite, Location, Side,
 };
-pub use lower::{lower, lower_parsed};
+pub use lower::{SignSpans, lower, lower_parsed, lower_parsed_located};
 pub use motion::{Motion, MotionCommon, MotionKind, Repetition, RepetitionKind, Size, Timing};
 pub use nonmanual::{Nonmanual, NonmanualItem, Tier, TierKind, TierStep};
 pub use posture::Posture;

@@ -12,6 +12,7 @@ pub mod arm;
 pub mod controller;
 pub mod handshape;
 pub mod orientation;
+pub mod perform;
 pub mod posture;
 pub mod rig;
 pub mod rotation;

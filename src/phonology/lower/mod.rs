@@ -13,6 +13,9 @@
 mod action;
 mod hand;
 mod location;
+mod spans;
+
+pub use spans::{SignSpans, sign_spans};
 
 use super::sign::{Manual, SignFlags, SignSpec};
 use crate::notation::Diagnostic;
@@ -68,6 +71,18 @@ pub fn lower_parsed(gloss: &str, parsed: &Parsed) -> (SignSpec, Vec<Diagnostic>)
         ..SignSpec::default()
     };
     (spec, remarks.diagnostics)
+}
+
+/// [`lower_parsed`], plus where each lowered sign's parts are in the notation: one
+/// [`SignSpans`] per sign of the parse (a compound's parts in order), for tools that locate
+/// problems found downstream (the synthesis) on the symbols.
+pub fn lower_parsed_located(
+    gloss: &str,
+    parsed: &Parsed,
+) -> (SignSpec, Vec<Diagnostic>, Vec<SignSpans>) {
+    let (spec, diagnostics) = lower_parsed(gloss, parsed);
+    let spans = parsed.signs.iter().map(sign_spans).collect();
+    (spec, diagnostics, spans)
 }
 
 fn lower_manual(sign: &Sign, remarks: &mut Remarks) -> Manual {

@@ -1,0 +1,37 @@
+//! The performer (issue 5): a sequence of signs and an avatar → an [`Animation`].
+//!
+//! The pipeline inside, one job per file: [`plan`] turns each sign's motion tree into one
+//! [`track::Track`] per hand — strokes ([`path`] shapes, [`course`] time courses,
+//! [`local_motion`] wrist and finger movements) sized by [`sizes`] and timed by [`timing`];
+//! [`resolve`] places a track in space (goals from the [`goal::PostureSource`] become wrist
+//! targets through the hand's [`hand_point`] kinematics); [`score`] lays the signs out on
+//! both hands' [`timeline`]s, blending each into the next, from rest to rest; the
+//! [`performer`] drives the [`channels`] (damped controllers following the references read
+//! ahead by their lag), solves the arms by IK every frame, adds [`ambient`] motion and writes
+//! the poses. See `docs/synthesis.md`, "Performer".
+
+pub mod ambient;
+pub mod channels;
+pub mod course;
+pub mod feedforward;
+pub mod goal;
+pub mod hand_point;
+pub mod local_motion;
+pub mod options;
+pub mod path;
+pub mod performer;
+pub mod plan;
+pub mod random;
+pub mod reference;
+pub mod resolve;
+pub mod score;
+pub mod shape;
+pub mod sizes;
+pub mod timeline;
+pub mod timing;
+pub mod track;
+
+pub use goal::{GoalWarning, HandGoal, HandNow, HandPart, PlaceGoal, PostureGoals, PostureSource};
+pub use options::{PerformOptions, SignInput};
+pub use performer::Performer;
+pub use score::Score;

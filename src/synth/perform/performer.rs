@@ -1,0 +1,272 @@
+//! The performer: everything about one avatar that does not change between performances
+//! (arm rigs, hand chains, rest references, body proxies), kept so the editor can
+//! re-synthesize on every keystroke; and the frame loop that drives the channels, solves the
+//! arms and writes the poses.
+
+use glam::{Quat, Vec3};
+
+use super::ambient::Ambient;
+use super::channels::{ChannelDynamics, HandChannels};
+use super::feedforward::fed_reference;
+use super::goal::PostureSource;
+use super::hand_point::HandChain;
+use super::options::{PerformOptions, SignInput};
+use super::reference::HandRef;
+use super::score::{Score, ScoreContext, build_score};
+use super::shape::ShapeVector;
+use super::sizes::Sizes;
+use crate::avatar::{Avatar, Pose};
+use crate::synth::Side;
+use crate::synth::animation::{Animation, SynthWarning, TargetMark, WarningKind};
+use crate::synth::arm::{ArmEnvironment, ArmPose, ArmRig};
+use crate::synth::posture::{place_hand_point, write_arm};
+use crate::synth::rig::{RigError, arm_environment, arm_rig};
+
+/// Elbow flexion of the rest pose (radians, 25°): arms hanging with the forearms a little
+/// forward, hands relaxed in front of the thighs — the usual waiting posture of a signer
+/// (my estimate; a straight arm is also the two-bone solver's singular case).
+pub const REST_ELBOW_FLEXION: f32 = 25.0 * std::f32::consts::PI / 180.0;
+/// A hand part farther than this from a notated touch target at its moment is reported
+/// (m): the +5 mm edge of the touch band of avatars-animation.md §5 item 5.
+pub const CONTACT_REPORT: f32 = 0.005;
+/// A hand part farther than this from any other notated target is reported (m): the 10 mm
+/// location pass mark of §5 item 4.
+pub const LOCATION_REPORT: f32 = 0.01;
+/// A hand rotation missed by more than this at a target moment is reported (radians):
+/// 22.5°, half HamNoSys's 45° quantisation (§5 item 6).
+pub const ORIENTATION_REPORT: f32 = 22.5 * std::f32::consts::PI / 180.0;
+
+/// One hand of the avatar, as the frame loop needs it.
+#[derive(Clone, Debug, PartialEq)]
+pub struct PerformerHand {
+    /// Which hand.
+    pub side: Side,
+    /// The arm.
+    pub rig: ArmRig,
+    /// The hand's joints.
+    pub chain: HandChain,
+    /// The rest reference.
+    pub rest: HandRef,
+}
+
+/// A reusable performer for one avatar.
+#[derive(Clone, Debug)]
+pub struct Performer {
+    avatar: Avatar,
+    hands: [PerformerHand; 2],
+    environment: ArmEnvironment,
+    sizes: Sizes,
+}
+
+impl Performer {
+    /// A performer for `avatar`; fails when the skeleton lacks a joint the arms or hands need.
+    pub fn new(avatar: &Avatar) -> Result<Performer, RigError> {
+        let hand = |side: Side| -> Result<PerformerHand, RigError> {
+            let rig = arm_rig(avatar, side)?;
+            let chain = HandChain::new(avatar, side)?;
+            let p = side.prefix();
+            let centre = |name: &str| -> Result<Vec3, RigError> {
+                Ok(avatar
+                    .skeleton
+                    .get(crate::synth::rig::joint(avatar, &format!("{p}{name}"))?)
+                    .rest_centre)
+            };
+            let (elbow, wrist) = (centre("elbow")?, centre("radiocarpal")?);
+            let bend = Quat::from_rotation_x(-REST_ELBOW_FLEXION);
+            let rest = HandRef {
+                wrist: elbow + bend * (wrist - elbow),
+                rotation: bend,
+                shape: ShapeVector::relaxed(),
+                part: chain.wrist_part(),
+            };
+            Ok(PerformerHand {
+                side,
+                rig,
+                chain,
+                rest,
+            })
+        };
+        Ok(Performer {
+            hands: [hand(Side::Left)?, hand(Side::Right)?],
+            environment: arm_environment(avatar),
+            sizes: Sizes::of(avatar),
+            avatar: avatar.clone(),
+        })
+    }
+
+    /// The avatar performed on.
+    pub fn avatar(&self) -> &Avatar {
+        &self.avatar
+    }
+
+    /// The hand on `side`.
+    pub fn hand(&self, side: Side) -> &PerformerHand {
+        match side {
+            Side::Left => &self.hands[0],
+            Side::Right => &self.hands[1],
+        }
+    }
+
+    /// Lay out `signs` in time without animating them (the preview's timeline, tests).
+    pub fn score(
+        &self,
+        source: &mut dyn PostureSource,
+        signs: &[SignInput],
+        options: &PerformOptions,
+    ) -> Score {
+        let context = ScoreContext {
+            chains: [&self.hands[0].chain, &self.hands[1].chain],
+            rest: [self.hands[0].rest, self.hands[1].rest],
+            sizes: self.sizes,
+        };
+        build_score(&context, source, signs, options)
+    }
+
+    /// Perform `signs` with postures resolved by `source`.
+    pub fn perform_with(
+        &self,
+        source: &mut dyn PostureSource,
+        signs: &[SignInput],
+        options: &PerformOptions,
+    ) -> Animation {
+        let score = self.score(source, signs, options);
+        self.animate(score, options)
+    }
+
+    /// Drive the channels along `score` and solve every frame.
+    pub fn animate(&self, score: Score, options: &PerformOptions) -> Animation {
+        let fps = options.frame_rate();
+        let dynamics = ChannelDynamics::new(1.0 / fps);
+        let frame_count = (score.duration() * fps).ceil().max(0.0) as usize + 1;
+        let ambient = options
+            .ambient
+            .then(|| Ambient::new(&self.avatar, options.seed));
+        let mut channels = [
+            HandChannels::at(&self.hands[0].rest),
+            HandChannels::at(&self.hands[1].rest),
+        ];
+        let mut marks: Vec<(usize, usize)> = score
+            .marks
+            .iter()
+            .enumerate()
+            .map(|(i, m)| {
+                (
+                    ((m.time * fps).round().max(0.0) as usize).min(frame_count - 1),
+                    i,
+                )
+            })
+            .collect();
+        marks.sort_unstable();
+        let mut next_mark = 0;
+        let mut warnings = Vec::new();
+        let mut pose = Pose::rest(&self.avatar.skeleton);
+        let mut frames = Vec::with_capacity(frame_count);
+        for frame in 0..frame_count {
+            let t = frame as f32 / fps;
+            let mut solved: [Option<(ArmPose, HandRef)>; 2] = [None, None];
+            for (k, hand) in self.hands.iter().enumerate() {
+                let timeline = score.hand(hand.side);
+                let reference =
+                    fed_reference(timeline, t, dynamics.lead + 0.5 / fps, dynamics.omega);
+                if frame > 0 {
+                    channels[k].step(&reference, &dynamics);
+                }
+                let now = channels[k].current(&reference);
+                let offset = hand.chain.point(&now.part, &now.shape);
+                let pinned = now.wrist + now.rotation * offset;
+                let arm =
+                    place_hand_point(&hand.rig, &self.environment, offset, pinned, now.rotation);
+                // The joints exist: the rig was built from this avatar.
+                let _ = write_arm(
+                    &self.avatar,
+                    hand.side,
+                    &arm,
+                    &now.shape.to_pose(),
+                    &mut pose,
+                );
+                solved[k] = Some((arm, now));
+            }
+            while next_mark < marks.len() && marks[next_mark].0 == frame {
+                let mark = &score.marks[marks[next_mark].1];
+                let k = if mark.side == Side::Left { 0 } else { 1 };
+                if let Some((arm, now)) = &solved[k] {
+                    let part = super::goal::HandPart {
+                        joint: mark.hand_joint,
+                        offset: mark.hand_offset,
+                    };
+                    let offset = self.hands[k].chain.point(&part, &now.shape);
+                    let span = score.mark_spans.get(marks[next_mark].1).copied().flatten();
+                    check_mark(mark, span, arm, offset, t, &mut warnings);
+                }
+                next_mark += 1;
+            }
+            if let Some(ambient) = &ambient {
+                ambient.apply(t, &mut pose);
+            }
+            frames.push(pose.clone());
+        }
+        let mut animation = Animation::new(fps, frames);
+        animation.signs = score.signs;
+        let mut targets = score.marks;
+        targets.sort_by(|a, b| a.time.total_cmp(&b.time));
+        animation.targets = targets;
+        let mut all = score.warnings;
+        all.extend(warnings);
+        animation.warnings = all;
+        animation
+    }
+}
+
+/// Report a target moment the hand did not meet.
+fn check_mark(
+    mark: &TargetMark,
+    span: Option<crate::notation::Span>,
+    arm: &ArmPose,
+    offset: Vec3,
+    t: f32,
+    out: &mut Vec<SynthWarning>,
+) {
+    let reached = arm.wrist + arm.hand_rotation * offset;
+    let miss = reached.distance(mark.position);
+    let tolerance = if mark.wanted_distance <= 0.0 {
+        CONTACT_REPORT
+    } else {
+        LOCATION_REPORT
+    };
+    if miss > tolerance {
+        let kind = if !arm.reached() {
+            WarningKind::Unreachable
+        } else if mark.wanted_distance <= 0.0 {
+            WarningKind::ContactMissed
+        } else {
+            WarningKind::Unreachable
+        };
+        out.push(SynthWarning {
+            sign: mark.sign,
+            span,
+            time: Some(t),
+            kind,
+            message: format!(
+                "{}: the hand misses the target by {:.0} mm",
+                mark.label,
+                miss * 1000.0
+            ),
+        });
+    }
+    if let Some(wanted) = mark.hand_rotation {
+        let angle = arm.hand_rotation.angle_between(wanted);
+        if angle > ORIENTATION_REPORT {
+            out.push(SynthWarning {
+                sign: mark.sign,
+                span,
+                time: Some(t),
+                kind: WarningKind::OrientationMissed,
+                message: format!(
+                    "{}: the hand's orientation is {:.0}° from the notated one (wrist limits)",
+                    mark.label,
+                    angle.to_degrees()
+                ),
+            });
+        }
+    }
+}
