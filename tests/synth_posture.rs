@@ -6,7 +6,7 @@ use signloom::avatar::{Avatar, AvatarLibrary, Pose};
 use signloom::phonology::Handshape as BaseForm;
 use signloom::synth::Side;
 use signloom::synth::handshape::{HandshapeSpec, solve_handshape};
-use signloom::synth::posture::{fingertip, place_hand_point, write_arm};
+use signloom::synth::place::posture::{fingertip, place_hand_point, write_arm};
 use signloom::synth::rig::{arm_environment, arm_rig, hand_geometry};
 
 fn avatars() -> Vec<Avatar> {

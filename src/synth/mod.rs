@@ -3,16 +3,17 @@
 //! This module owns the kernels the performer is built from, each a pure function or a small
 //! state machine over glam types: the damped joint [`controller`], the ball-joint
 //! [`rotation`] channel, [`time_course`]s, the [`arm`] IK (two-bone with swivel, clavicle,
-//! wrist split, joint limits), [`rig`] (the avatar seen by the kernels), [`posture`] (a solved
-//! arm and hand written into the avatar's pose), hand [`orientation`] from the notated directions and [`handshape`] joint angles from the HamNoSys tables and the
-//! hand's geometry.
+//! wrist split, joint limits), [`rig`] (the avatar seen by the kernels), [`place`] (static
+//! postures: locations, hand parts, constellations, the posture solve), hand [`orientation`]
+//! from the notated directions and [`handshape`] joint angles from the HamNoSys tables and
+//! the hand's geometry.
 
 pub mod animation;
 pub mod arm;
 pub mod controller;
 pub mod handshape;
 pub mod orientation;
-pub mod posture;
+pub mod place;
 pub mod rig;
 pub mod rotation;
 pub mod side;

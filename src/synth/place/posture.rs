@@ -1,20 +1,19 @@
-//! A static posture on an avatar: solved arm and hand written into the avatar's [`Pose`] as
+//! The kernels under a posture: a solved arm and hand written into the avatar's [`Pose`] as
 //! local joint rotations, and the placement of a hand point (a fingertip) on a target.
 
 use glam::{Quat, Vec3};
 
-use super::arm::{ArmEnvironment, ArmPose, ArmRequest, ArmRig, solve_arm};
-use super::handshape::{DIGIT_JOINTS, HandGeometry, HandPose};
-use super::rig::{RigError, joint};
-use super::side::Side;
 use crate::avatar::{Avatar, Pose};
+use crate::synth::arm::{ArmEnvironment, ArmPose, ArmRequest, ArmRig, solve_arm};
+use crate::synth::handshape::{DIGIT_JOINTS, HandGeometry, HandPose};
+use crate::synth::rig::{RigError, joint};
+use crate::synth::side::Side;
 
 /// Most rounds of "solve the arm, keep the hand rotation it reached, re-aim the wrist" when a
-/// hand point (not the wrist) must reach a target. Once the reached rotation is itself asked
-/// for, it stays reachable and the rounds converge geometrically; 12 covers the worst case
-/// seen (a wanted rotation 65° beyond the wrist's limits) with margin.
+/// hand point (not the wrist) must reach a target (12 covers a wanted rotation 65° beyond the
+/// wrist's limits).
 const PLACEMENT_ROUNDS: usize = 12;
-/// Placement stops early once the hand point is this close to its target (m): 0.01 mm.
+/// Placement stops once the hand point is this close to its target (m): 0.01 mm.
 const PLACEMENT_TOLERANCE: f32 = 1e-5;
 
 /// Write an arm and hand into `pose` (rotations local to each joint's parent, as the
@@ -63,12 +62,28 @@ pub fn place_hand_point(
     target: Vec3,
     hand_rotation: Quat,
 ) -> ArmPose {
-    let mut request = ArmRequest {
-        wrist: target - hand_rotation * hand_point,
+    place_hand_point_from(rig, environment, hand_point, target, hand_rotation, None)
+}
+
+/// [`place_hand_point`] with a first guess of the rotation the wrist will reach (the previous
+/// frame's, when a target moves along a path): the first wrist target then already allows for
+/// the wrist's limits, and the rounds usually end after the first solve.
+pub fn place_hand_point_from(
+    rig: &ArmRig,
+    environment: &ArmEnvironment,
+    hand_point: Vec3,
+    target: Vec3,
+    hand_rotation: Quat,
+    reached_guess: Option<Quat>,
+) -> ArmPose {
+    let first_guess = reached_guess.unwrap_or(hand_rotation);
+    let request = ArmRequest {
+        wrist: target - first_guess * hand_point,
         hand_rotation: Some(hand_rotation),
         swivel: None,
         use_clavicle: true,
     };
+    let mut request = request;
     let mut arm = solve_arm(rig, environment, &request);
     for _ in 0..PLACEMENT_ROUNDS {
         if (arm.wrist + arm.hand_rotation * hand_point).distance(target) < PLACEMENT_TOLERANCE {

@@ -1,0 +1,370 @@
+//! The [`Placer`]: one avatar's arms and hands, ready to resolve postures and solve arms.
+
+use glam::{Quat, Vec3};
+
+use super::config::{self, Mirror};
+use super::hand_frames::{HandFrames, HandJoints};
+use super::orient::{self, OrientationDefaults};
+use super::parts::HandPart;
+use super::posture::{place_hand_point_from, write_arm};
+use super::shapes::{ShapeCache, ShapeRequest};
+use super::state::{HandState, PlaceWarning, ResolvedPosture};
+use crate::avatar::{Avatar, Pose};
+use crate::phonology::{HandConfig, Handshape, Posture, SignFlags};
+use crate::synth::WarningKind;
+use crate::synth::arm::solve::{ORIENTATION_TOLERANCE, REACH_TOLERANCE};
+use crate::synth::arm::{ArmEnvironment, ArmPose, ArmRig};
+use crate::synth::handshape::{HandGeometry, HandPose};
+use crate::synth::orientation::HandFrame;
+use crate::synth::rig::{RigError, arm_environment, arm_rig, hand_geometry};
+use crate::synth::side::Side;
+
+/// One arm and hand of the avatar, as the kernels see it.
+#[derive(Clone, Debug)]
+pub(super) struct Limb {
+    pub rig: ArmRig,
+    pub geometry: HandGeometry,
+    pub frame: HandFrame,
+    pub joints: HandJoints,
+}
+
+/// Resolves postures on one avatar for a signer with a given dominant hand, solves the arms
+/// for them and writes them into poses. It caches solved handshapes (so a sign re-synthesized
+/// on every keystroke pays nothing for shapes already seen) and remembers locations tagged
+/// for co-reference (`def_locname`) until [`Placer::forget_names`].
+#[derive(Clone, Debug)]
+pub struct Placer {
+    dominant: Side,
+    limbs: [Limb; 2],
+    environment: ArmEnvironment,
+    shapes: ShapeCache,
+    pub(super) names: Vec<(String, NamedPlace)>,
+}
+
+/// A tagged location: what each hand had there.
+#[derive(Clone, Debug, PartialEq)]
+pub(super) struct NamedPlace {
+    pub dominant: Spot,
+    pub nondominant: Option<Spot>,
+}
+
+/// What one hand aims at: its part, the spot for it, and whether contact is notated.
+#[derive(Clone, Debug, PartialEq)]
+pub(super) struct Aim {
+    pub part: HandPart,
+    pub spot: Spot,
+    pub contact: bool,
+}
+
+/// A resolved target without the hand: where and how far.
+#[derive(Clone, Debug, PartialEq)]
+pub(super) struct Spot {
+    pub target: Vec3,
+    pub approach: Vec3,
+    pub distance: f32,
+    pub label: String,
+}
+
+impl Placer {
+    /// A placer for `avatar` with `dominant` as the signer's dominant hand.
+    pub fn new(avatar: &Avatar, dominant: Side) -> Result<Placer, RigError> {
+        let limb = |side: Side| -> Result<Limb, RigError> {
+            let geometry = hand_geometry(avatar, side)?;
+            Ok(Limb {
+                rig: arm_rig(avatar, side)?,
+                frame: HandFrame::at_rest(&geometry, side),
+                geometry,
+                joints: HandJoints::new(avatar, side)?,
+            })
+        };
+        Ok(Placer {
+            dominant,
+            limbs: [limb(Side::Left)?, limb(Side::Right)?],
+            environment: arm_environment(avatar),
+            shapes: ShapeCache::default(),
+            names: Vec::new(),
+        })
+    }
+
+    /// The signer's dominant hand.
+    pub fn dominant_side(&self) -> Side {
+        self.dominant
+    }
+
+    /// How many solved handshapes are cached.
+    pub fn cached_shapes(&self) -> usize {
+        self.shapes.count()
+    }
+
+    /// Forget the locations tagged for co-reference (at the start of a new utterance).
+    pub fn forget_names(&mut self) {
+        self.names.clear();
+    }
+
+    pub(super) fn limb(&self, side: Side) -> &Limb {
+        match side {
+            Side::Left => &self.limbs[0],
+            Side::Right => &self.limbs[1],
+        }
+    }
+
+    /// Whether the notation's directions and sides are mirrored (a left-dominant signer).
+    pub(super) fn left_dominant(&self) -> bool {
+        self.dominant == Side::Left
+    }
+
+    /// Resolve `posture` of a sign with `flags`, `previous` being the posture before it in
+    /// the same performance (for hold-over, and for a target that keeps its location).
+    pub fn resolve(
+        &mut self,
+        avatar: &Avatar,
+        previous: Option<&ResolvedPosture>,
+        posture: &Posture,
+        flags: &SignFlags,
+    ) -> ResolvedPosture {
+        super::resolve::resolve(self, avatar, previous, posture, flags)
+    }
+
+    /// Shape, turn and frame one hand for `config`: the handshape from the cache (`copy` is
+    /// the other hand's pose, for the `nondominant` handshape), the wanted rotation with
+    /// defaults for what the notation leaves out.
+    pub(super) fn shape_hand(
+        &mut self,
+        side: Side,
+        config: &HandConfig,
+        copy: Option<&HandPose>,
+        warnings: &mut Vec<PlaceWarning>,
+    ) -> (HandPose, HandFrames, Quat) {
+        let limb = self.limb(side).clone();
+        let pose = if config.handshape == Some(Handshape::Nondominant) {
+            match copy {
+                Some(pose) => *pose,
+                None => {
+                    warnings.push(PlaceWarning::hand(
+                        WarningKind::Location,
+                        side,
+                        "the handshape copies the other hand's, but the other hand has none here; a flat hand is used",
+                    ));
+                    self.solve_shape(side, &HandConfig::default(), &limb.geometry, warnings)
+                }
+            }
+        } else {
+            self.solve_shape(side, config, &limb.geometry, warnings)
+        };
+        let frames = limb.joints.frames(&pose, side);
+        let rotation = orient::wanted_rotation(
+            &limb.frame,
+            config,
+            OrientationDefaults::for_side(side),
+            side,
+            warnings,
+        );
+        (pose, frames, rotation)
+    }
+
+    fn solve_shape(
+        &mut self,
+        side: Side,
+        config: &HandConfig,
+        geometry: &HandGeometry,
+        warnings: &mut Vec<PlaceWarning>,
+    ) -> HandPose {
+        let request = ShapeRequest::from_config(config).or_else(|e| {
+            warnings.push(PlaceWarning::hand(
+                WarningKind::Unsupported,
+                side,
+                format!("{e}; a flat hand is used"),
+            ));
+            ShapeRequest::from_config(&HandConfig::default())
+        });
+        let solved = request.and_then(|r| self.shapes.pose(side, &r, geometry));
+        match solved {
+            Ok(pose) => pose,
+            Err(e) => {
+                warnings.push(PlaceWarning::hand(
+                    WarningKind::Unsupported,
+                    side,
+                    format!("the handshape cannot be posed on this hand: {e}"),
+                ));
+                HandPose {
+                    thumb: Default::default(),
+                    fingers: Default::default(),
+                    contact_residual: None,
+                }
+            }
+        }
+    }
+
+    /// Solve the arm so that `state`'s hand part is on `state.target`, turned as wanted.
+    pub fn solve_arm(&self, state: &HandState) -> ArmPose {
+        self.solve_arm_at(state, state.target, None)
+    }
+
+    /// Solve the arm for `state`'s hand part at `target` (a point on a movement path),
+    /// starting from `warm` (the previous frame's arm) when given: the wrist's reached
+    /// rotation changes little between neighbouring targets, so the placement then converges
+    /// in one or two IK solves. The hand goes as close as it can; compare
+    /// [`HandState::hand_point`] under the returned rotation with `target` to see the miss.
+    pub fn solve_arm_at(&self, state: &HandState, target: Vec3, warm: Option<&ArmPose>) -> ArmPose {
+        let limb = self.limb(state.side);
+        place_hand_point_from(
+            &limb.rig,
+            &self.environment,
+            state.hand_point,
+            target,
+            state.rotation,
+            warm.map(|arm| arm.hand_rotation),
+        )
+    }
+
+    /// Write both hands' arms (as solved at resolve time) and handshapes into `pose`; the
+    /// hands that do not take part are left as they are in `pose`.
+    pub fn write_pose(
+        &self,
+        avatar: &Avatar,
+        resolved: &ResolvedPosture,
+        pose: &mut Pose,
+    ) -> Vec<PlaceWarning> {
+        let mut warnings = Vec::new();
+        for state in resolved.hands() {
+            if let Err(e) = write_arm(avatar, state.side, &state.arm, &state.hand, pose) {
+                warnings.push(PlaceWarning::hand(
+                    WarningKind::Unsupported,
+                    state.side,
+                    e.to_string(),
+                ));
+            }
+        }
+        warnings
+    }
+
+    /// Complete a hand: its part, target and solved arm, with the warnings a miss gives.
+    pub(super) fn finish_hand(
+        &self,
+        side: Side,
+        config: HandConfig,
+        shaped: (HandPose, HandFrames, Quat),
+        aim: Aim,
+        warnings: &mut Vec<PlaceWarning>,
+    ) -> HandState {
+        let (hand, frames, rotation) = shaped;
+        let Aim {
+            part,
+            spot,
+            contact,
+        } = aim;
+        let limb = self.limb(side);
+        let arm = place_hand_point_from(
+            &limb.rig,
+            &self.environment,
+            part.point,
+            spot.target,
+            rotation,
+            None,
+        );
+        let label = format!("{}; {}", spot.label, part.name);
+        let state = HandState {
+            side,
+            config,
+            hand,
+            rotation,
+            hand_joint: part.joint,
+            hand_offset: part.offset,
+            hand_point: part.point,
+            target: spot.target,
+            approach: spot.approach,
+            wanted_distance: spot.distance,
+            label,
+            arm,
+            frames,
+        };
+        report_misses(&state, contact, warnings);
+        state
+    }
+}
+
+/// Warnings for a hand that did not get where or how it should.
+fn report_misses(state: &HandState, contact: bool, warnings: &mut Vec<PlaceWarning>) {
+    let miss = state.reached_point().distance(state.target);
+    if miss > REACH_TOLERANCE {
+        let (kind, what) = if contact {
+            (WarningKind::ContactMissed, "contact is not made")
+        } else {
+            (WarningKind::Unreachable, "out of reach")
+        };
+        warnings.push(PlaceWarning::hand(
+            kind,
+            state.side,
+            format!(
+                "{} ({}): {what}, the hand stops {:.0} mm short",
+                state.label,
+                side_word(state.side),
+                miss * 1e3
+            ),
+        ));
+    }
+    let turn = state.arm.hand_rotation.angle_between(state.rotation);
+    if turn > ORIENTATION_TOLERANCE {
+        warnings.push(PlaceWarning::hand(
+            WarningKind::OrientationMissed,
+            state.side,
+            format!(
+                "{} ({}): the wrist cannot turn the hand as notated; it is {:.0}° off",
+                state.label,
+                side_word(state.side),
+                turn.to_degrees()
+            ),
+        ));
+    }
+    if state.arm.constraints_violated {
+        warnings.push(PlaceWarning::hand(
+            WarningKind::Penetration,
+            state.side,
+            format!(
+                "{} ({}): no elbow position keeps the arm clear of the body within the shoulder's limits",
+                state.label,
+                side_word(state.side)
+            ),
+        ));
+    }
+}
+
+/// "left hand" / "right hand".
+pub(super) fn side_word(side: Side) -> &'static str {
+    match side {
+        Side::Left => "left hand",
+        Side::Right => "right hand",
+    }
+}
+
+/// The symmetry with nothing mirrored.
+pub(super) const NO_MIRROR: Mirror = Mirror {
+    lr: false,
+    ud: false,
+    oi: false,
+};
+
+/// The configuration of the non-dominant role when `flags` say how it relates.
+pub(super) fn other_config(
+    posture: &Posture,
+    flags: &SignFlags,
+    left_dominant: bool,
+) -> HandConfig {
+    if flags.both_hands {
+        config::nondominant_config(posture, left_dominant, config::symmetry(flags))
+    } else {
+        config::nondominant_config(
+            &Posture {
+                hands: posture
+                    .hands
+                    .iter()
+                    .filter(|s| matches!(s, crate::phonology::hand::HandConfigStep::Split { .. }))
+                    .cloned()
+                    .collect(),
+                ..Posture::default()
+            },
+            left_dominant,
+            NO_MIRROR,
+        )
+    }
+}
