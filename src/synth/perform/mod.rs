@@ -20,6 +20,7 @@ pub mod local_motion;
 pub mod options;
 pub mod path;
 pub mod performer;
+pub mod placement;
 pub mod plan;
 pub mod random;
 pub mod reference;
@@ -34,4 +35,19 @@ pub mod track;
 pub use goal::{GoalWarning, HandGoal, HandNow, HandPart, PlaceGoal, PostureGoals, PostureSource};
 pub use options::{PerformOptions, SignInput};
 pub use performer::Performer;
+pub use placement::PlacerSource;
+
+use crate::avatar::Avatar;
+use crate::synth::Animation;
+
+/// Perform `signs` on `avatar`: the one-shot entry point (`signloom animate`, tests). The
+/// editor keeps a [`Performer`] instead, which keeps the rigs and the placer's handshape
+/// cache between performances. An avatar whose skeleton cannot drive the arms gives a
+/// one-frame animation at rest with the reason as a warning.
+pub fn perform(avatar: &Avatar, signs: &[SignInput], options: &PerformOptions) -> Animation {
+    match Performer::new(avatar) {
+        Ok(mut performer) => performer.perform(signs, options),
+        Err(error) => performer::unperformable(avatar, signs.len(), &error, options),
+    }
+}
 pub use score::Score;

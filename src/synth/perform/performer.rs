@@ -19,7 +19,8 @@ use crate::avatar::{Avatar, Pose};
 use crate::synth::Side;
 use crate::synth::animation::{Animation, SynthWarning, TargetMark, WarningKind};
 use crate::synth::arm::{ArmEnvironment, ArmPose, ArmRig};
-use crate::synth::posture::{place_hand_point, write_arm};
+use crate::synth::place::Placer;
+use crate::synth::place::posture::{place_hand_point_from, write_arm};
 use crate::synth::rig::{RigError, arm_environment, arm_rig};
 
 /// Elbow flexion of the rest pose (radians, 25°): arms hanging with the forearms a little
@@ -49,13 +50,16 @@ pub struct PerformerHand {
     pub rest: HandRef,
 }
 
-/// A reusable performer for one avatar.
-#[derive(Clone, Debug)]
+/// A reusable performer for one avatar: the editor keeps one and calls
+/// [`Performer::perform`] on every edit.
 pub struct Performer {
     avatar: Avatar,
     hands: [PerformerHand; 2],
     environment: ArmEnvironment,
     sizes: Sizes,
+    /// Placers for a right- and a left-dominant signer, made when first needed (each keeps
+    /// its solved handshapes).
+    placers: [Option<Placer>; 2],
 }
 
 impl Performer {
@@ -90,8 +94,33 @@ impl Performer {
             hands: [hand(Side::Left)?, hand(Side::Right)?],
             environment: arm_environment(avatar),
             sizes: Sizes::of(avatar),
+            placers: [None, None],
             avatar: avatar.clone(),
         })
+    }
+
+    /// Perform `signs`, postures resolved by the avatar's placer.
+    pub fn perform(&mut self, signs: &[SignInput], options: &PerformOptions) -> Animation {
+        let slot = match options.dominant {
+            Side::Right => 0,
+            Side::Left => 1,
+        };
+        if self.placers[slot].is_none() {
+            match Placer::new(&self.avatar, options.dominant) {
+                Ok(placer) => self.placers[slot] = Some(placer),
+                Err(error) => return unperformable(&self.avatar, signs.len(), &error, options),
+            }
+        }
+        let mut placer = self.placers[slot].take().expect("made above");
+        placer.forget_names();
+        let mut source = super::placement::PlacerSource {
+            placer: &mut placer,
+            avatar: &self.avatar,
+            previous: None,
+        };
+        let animation = self.perform_with(&mut source, signs, options);
+        self.placers[slot] = Some(placer);
+        animation
     }
 
     /// The avatar performed on.
@@ -160,6 +189,7 @@ impl Performer {
         let mut next_mark = 0;
         let mut warnings = Vec::new();
         let mut pose = Pose::rest(&self.avatar.skeleton);
+        let mut reached: [Option<Quat>; 2] = [None, None];
         let mut frames = Vec::with_capacity(frame_count);
         for frame in 0..frame_count {
             let t = frame as f32 / fps;
@@ -174,8 +204,15 @@ impl Performer {
                 let now = channels[k].current(&reference);
                 let offset = hand.chain.point(&now.part, &now.shape);
                 let pinned = now.wrist + now.rotation * offset;
-                let arm =
-                    place_hand_point(&hand.rig, &self.environment, offset, pinned, now.rotation);
+                let arm = place_hand_point_from(
+                    &hand.rig,
+                    &self.environment,
+                    offset,
+                    pinned,
+                    now.rotation,
+                    reached[k],
+                );
+                reached[k] = Some(arm.hand_rotation);
                 // The joints exist: the rig was built from this avatar.
                 let _ = write_arm(
                     &self.avatar,
@@ -215,6 +252,26 @@ impl Performer {
         animation.warnings = all;
         animation
     }
+}
+
+/// The animation of an avatar that cannot perform: its rest pose, and why.
+pub(super) fn unperformable(
+    avatar: &Avatar,
+    signs: usize,
+    error: &RigError,
+    options: &PerformOptions,
+) -> Animation {
+    let mut animation = Animation::new(options.frame_rate(), vec![Pose::rest(&avatar.skeleton)]);
+    animation.warnings = (0..signs.max(1))
+        .map(|sign| SynthWarning {
+            sign,
+            span: None,
+            time: None,
+            kind: WarningKind::Unsupported,
+            message: format!("this avatar cannot sign: {error}"),
+        })
+        .collect();
+    animation
 }
 
 /// Report a target moment the hand did not meet.

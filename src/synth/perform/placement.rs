@@ -1,0 +1,71 @@
+//! The placer as the performer's posture source: `synth::place` resolves each posture on the
+//! avatar; this adapter turns its hand states into goals and remembers the last posture, so
+//! a target that changes only the handshape keeps the rest, and hold-over has something to
+//! hold.
+
+use super::goal::HandPart;
+use super::goal::{GoalWarning, HandGoal, HandNow, PlaceGoal, PostureGoals, PostureSource};
+use super::shape::ShapeVector;
+use crate::avatar::Avatar;
+use crate::notation::Span;
+use crate::phonology::{Posture, SignFlags};
+use crate::synth::place::{HandState, Placer, ResolvedPosture};
+
+/// Postures resolved by a [`Placer`] on one avatar.
+pub struct PlacerSource<'a> {
+    /// The placer (its handshape cache outlives one performance).
+    pub placer: &'a mut Placer,
+    /// The avatar.
+    pub avatar: &'a Avatar,
+    /// The posture resolved last, in this performance.
+    pub previous: Option<ResolvedPosture>,
+}
+
+fn goal(state: &HandState, place: bool) -> HandGoal {
+    HandGoal {
+        side: state.side,
+        place: place.then(|| PlaceGoal {
+            target: state.target,
+            part: HandPart {
+                joint: state.hand_joint,
+                offset: state.hand_offset,
+            },
+            wanted_distance: state.wanted_distance,
+            label: state.label.clone(),
+        }),
+        rotation: Some(state.rotation),
+        shape: Some(ShapeVector::from_pose(&state.hand)),
+    }
+}
+
+impl PostureSource for PlacerSource<'_> {
+    fn resolve(
+        &mut self,
+        posture: &Posture,
+        flags: &SignFlags,
+        initial: bool,
+        _now: [HandNow; 2],
+        _span: Option<Span>,
+    ) -> PostureGoals {
+        let resolved = self
+            .placer
+            .resolve(self.avatar, self.previous.as_ref(), posture, flags);
+        // A target posture without a location leaves the hands where the movement took them;
+        // the placer would put them back at the previous posture's location.
+        let place = initial || posture.location.is_some();
+        let goals = PostureGoals {
+            dominant: Some(goal(&resolved.dominant, place)),
+            nondominant: resolved.nondominant.as_ref().map(|s| goal(s, place)),
+            warnings: resolved
+                .warnings
+                .iter()
+                .map(|w| GoalWarning {
+                    kind: w.kind,
+                    message: w.message.clone(),
+                })
+                .collect(),
+        };
+        self.previous = Some(resolved);
+        goals
+    }
+}
