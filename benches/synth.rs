@@ -1,16 +1,22 @@
 //! Synthesis kernels: one controller step, one rotation-channel step, one arm IK solve,
-//! one handshape solve (plain, and a pinch whose thumb is solved onto the finger).
+//! one handshape solve (plain, and a pinch whose thumb is solved onto the finger); the
+//! performer on a typical sign, and sampling its animation.
 
 use std::hint::black_box;
 
 use criterion::{Criterion, criterion_group, criterion_main};
 use glam::{Quat, Vec3};
+use signloom::avatar::default_avatar;
 use signloom::metrics::Capsule;
+use signloom::notation::names::from_names;
+use signloom::notation::parse;
 use signloom::phonology::Handshape as BaseForm;
+use signloom::phonology::lower_parsed_located;
 use signloom::synth::arm::{
     ArmEnvironment, ArmLengths, ArmRequest, ArmRig, BodyAxes, HandRestAxes, RestArm, solve_arm,
 };
 use signloom::synth::handshape::{HandGeometry, HandshapeSpec, solve_handshape};
+use signloom::synth::perform::{PerformOptions, Performer, SignInput};
 use signloom::synth::{ControllerParams, RotationChannel, Side, VectorState};
 
 fn right_arm() -> ArmRig {
@@ -101,5 +107,44 @@ fn bench(c: &mut Criterion) {
     });
 }
 
-criterion_group!(benches, bench);
+/// The performer on a typical sign, from HamNoSys text to frames, with a `Performer` kept
+/// between runs as the editor keeps it (its placer's handshape cache warm); and sampling the
+/// animation between frames, as the preview does every display frame.
+fn bench_perform(c: &mut Criterion) {
+    let avatar = default_avatar();
+    // Flat hand, fingers up and out, palm down, at the chest, moving out: a typical sign
+    // (hearai's median is 14 symbols; this one adds a repetition).
+    let text =
+        from_names("hamflathand,hamextfingeruo,hampalmd,hamchest,hammoveo,hamrepeatfromstart").text;
+    let options = PerformOptions::default();
+    let mut performer = Performer::new(&avatar).expect("the built-in avatar performs");
+    c.bench_function(
+        "perform typical sign (parse → lower → animate at 30 fps)",
+        |b| {
+            b.iter(|| {
+                let parsed = parse(black_box(&text));
+                let (spec, _, spans) = lower_parsed_located("SIGN", &parsed);
+                let input = [SignInput { spec, spans }];
+                black_box(performer.perform(&input, &options))
+            })
+        },
+    );
+    let parsed = parse(&text);
+    let (spec, _, spans) = lower_parsed_located("SIGN", &parsed);
+    let animation = performer.perform(&[SignInput { spec, spans }], &options);
+    let mut pose = animation.frames()[0].clone();
+    c.bench_function("Animation::sample (between frames)", |b| {
+        let mut t = 0.0f32;
+        b.iter(|| {
+            t = (t + 0.0137) % animation.duration();
+            animation.sample_into(black_box(t), &mut pose);
+            black_box(&pose);
+        })
+    });
+    c.bench_function("Animation::sample (allocating)", |b| {
+        b.iter(|| black_box(animation.sample(black_box(0.5))))
+    });
+}
+
+criterion_group!(benches, bench, bench_perform);
 criterion_main!(benches);

@@ -128,3 +128,35 @@ fn the_same_seed_gives_the_same_frames_and_another_seed_other_ambient_motion() {
     assert_eq!(a.frames(), b.frames());
     assert_ne!(a.frames(), c.frames());
 }
+
+#[test]
+fn ambient_motion_is_small_and_stays_small_over_a_long_performance() {
+    let avatar = &avatars()[0];
+    let signs: Vec<_> = (0..6)
+        .map(|i| hamnosys([MOVE_OUT, AT_FOREHEAD, TOUCH_NOSE][i % 3]))
+        .collect();
+    let animation = perform(avatar, &signs, &PerformOptions::default());
+    assert!(animation.duration() > 5.0);
+    let head = joint(avatar, "skullbase");
+    let chest = joint(avatar, "vt6");
+    let (mut head_max, mut chest_max) = (0.0f32, 0.0f32);
+    for pose in animation.frames() {
+        head_max = head_max.max(pose.rotation(head).angle_between(glam::Quat::IDENTITY));
+        chest_max = chest_max.max(pose.rotation(chest).angle_between(glam::Quat::IDENTITY));
+    }
+    assert!(
+        (0.3f32.to_radians()..3f32.to_radians()).contains(&head_max),
+        "head drifts up to {:.2}°",
+        head_max.to_degrees()
+    );
+    assert!(
+        (0.05f32.to_radians()..1.5f32.to_radians()).contains(&chest_max),
+        "chest moves up to {:.2}°",
+        chest_max.to_degrees()
+    );
+    // Switched off, the body is still.
+    let still_animation = perform(avatar, &signs[..1], &still());
+    for pose in still_animation.frames() {
+        assert_eq!(pose.rotation(head), glam::Quat::IDENTITY);
+    }
+}

@@ -22,6 +22,7 @@ pub mod path;
 pub mod performer;
 pub mod placement;
 pub mod plan;
+pub mod pose_writer;
 pub mod random;
 pub mod reference;
 pub mod resolve;

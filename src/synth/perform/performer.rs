@@ -11,6 +11,7 @@ use super::feedforward::fed_reference;
 use super::goal::PostureSource;
 use super::hand_point::HandChain;
 use super::options::{PerformOptions, SignInput};
+use super::pose_writer::ArmJoints;
 use super::reference::HandRef;
 use super::score::{Score, ScoreContext, build_score};
 use super::shape::ShapeVector;
@@ -20,7 +21,7 @@ use crate::synth::Side;
 use crate::synth::animation::{Animation, SynthWarning, TargetMark, WarningKind};
 use crate::synth::arm::{ArmEnvironment, ArmPose, ArmRig};
 use crate::synth::place::Placer;
-use crate::synth::place::posture::{place_hand_point_from, write_arm};
+use crate::synth::place::posture::place_hand_point_from;
 use crate::synth::rig::{RigError, arm_environment, arm_rig};
 
 /// Elbow flexion of the rest pose (radians, 25°): arms hanging with the forearms a little
@@ -48,6 +49,8 @@ pub struct PerformerHand {
     pub chain: HandChain,
     /// The rest reference.
     pub rest: HandRef,
+    /// The arm's and hand's joints in the pose.
+    pub joints: ArmJoints,
 }
 
 /// A reusable performer for one avatar: the editor keeps one and calls
@@ -88,6 +91,7 @@ impl Performer {
                 rig,
                 chain,
                 rest,
+                joints: ArmJoints::new(avatar, side)?,
             })
         };
         Ok(Performer {
@@ -189,11 +193,10 @@ impl Performer {
         let mut next_mark = 0;
         let mut warnings = Vec::new();
         let mut pose = Pose::rest(&self.avatar.skeleton);
-        let mut reached: [Option<Quat>; 2] = [None, None];
+        let mut last: [Option<(ArmPose, HandRef)>; 2] = [None, None];
         let mut frames = Vec::with_capacity(frame_count);
         for frame in 0..frame_count {
             let t = frame as f32 / fps;
-            let mut solved: [Option<(ArmPose, HandRef)>; 2] = [None, None];
             for (k, hand) in self.hands.iter().enumerate() {
                 let timeline = score.hand(hand.side);
                 let reference =
@@ -202,6 +205,12 @@ impl Performer {
                     channels[k].step(&reference, &dynamics);
                 }
                 let now = channels[k].current(&reference);
+                if let Some((_, before)) = &last[k]
+                    && unchanged(before, &now)
+                {
+                    // A hand at rest or holding still: last frame's arm is this frame's.
+                    continue;
+                }
                 let offset = hand.chain.point(&now.part, &now.shape);
                 let pinned = now.wrist + now.rotation * offset;
                 let arm = place_hand_point_from(
@@ -210,23 +219,15 @@ impl Performer {
                     offset,
                     pinned,
                     now.rotation,
-                    reached[k],
+                    last[k].as_ref().map(|(arm, _)| arm.hand_rotation),
                 );
-                reached[k] = Some(arm.hand_rotation);
-                // The joints exist: the rig was built from this avatar.
-                let _ = write_arm(
-                    &self.avatar,
-                    hand.side,
-                    &arm,
-                    &now.shape.to_pose(),
-                    &mut pose,
-                );
-                solved[k] = Some((arm, now));
+                hand.joints.write(&arm, &now.shape.to_pose(), &mut pose);
+                last[k] = Some((arm, now));
             }
             while next_mark < marks.len() && marks[next_mark].0 == frame {
                 let mark = &score.marks[marks[next_mark].1];
                 let k = if mark.side == Side::Left { 0 } else { 1 };
-                if let Some((arm, now)) = &solved[k] {
+                if let Some((arm, now)) = &last[k] {
                     let part = super::goal::HandPart {
                         joint: mark.hand_joint,
                         offset: mark.hand_offset,
@@ -237,10 +238,11 @@ impl Performer {
                 }
                 next_mark += 1;
             }
+            let mut frame_pose = pose.clone();
             if let Some(ambient) = &ambient {
-                ambient.apply(t, &mut pose);
+                ambient.apply(t, &mut frame_pose);
             }
-            frames.push(pose.clone());
+            frames.push(frame_pose);
         }
         let mut animation = Animation::new(fps, frames);
         animation.signs = score.signs;
@@ -252,6 +254,24 @@ impl Performer {
         animation.warnings = all;
         animation
     }
+}
+
+/// Below this change of any channel between frames (m, radians) a hand counts as still and
+/// its arm is not solved again: 1 µm, far below anything visible.
+const STILL: f32 = 1e-6;
+
+/// Whether a hand's state is the same as last frame's.
+fn unchanged(before: &HandRef, now: &HandRef) -> bool {
+    before.part == now.part
+        && before.wrist.distance(now.wrist) < STILL
+        && (before.rotation.abs_diff_eq(now.rotation, STILL)
+            || before.rotation.abs_diff_eq(-now.rotation, STILL))
+        && before
+            .shape
+            .0
+            .iter()
+            .zip(now.shape.0)
+            .all(|(a, b)| (a - b).abs() < STILL)
 }
 
 /// The animation of an avatar that cannot perform: its rest pose, and why.
