@@ -7,7 +7,9 @@ mod perform_support;
 use perform_support::*;
 use signloom::avatar::Avatar;
 use signloom::synth::Animation;
-use signloom::synth::perform::{PerformOptions, Performer, perform};
+use signloom::synth::Side;
+use signloom::synth::perform::{PerformOptions, Performer, PlacerSource, perform};
+use signloom::synth::place::Placer;
 
 /// The index fingertip on the nose, fingers up, palm to the left, then a move out.
 const TOUCH_NOSE: &str = "hamfinger2,hamextfingeru,hampalml,hamnose,hamtouch,hammoveo";
@@ -158,5 +160,76 @@ fn ambient_motion_is_small_and_stays_small_over_a_long_performance() {
     let still_animation = perform(avatar, &signs[..1], &still());
     for pose in still_animation.frames() {
         assert_eq!(pose.rotation(head), glam::Quat::IDENTITY);
+    }
+}
+
+/// Index finger up, palm left, close to the right of the chest, moving left and brushing
+/// the chest centre on the way.
+const BRUSH_CHEST: &str = "hamfinger2,hamextfingeru,hampalml,hamchest,hamlrat,hamclose,hammovel,hamseqbegin,hambrushing,hamchest,hamseqend";
+
+#[test]
+fn a_brushing_movement_passes_the_brushed_place_half_way() {
+    for avatar in avatars() {
+        // The plan passes exactly through the brushed place at the brushing moment…
+        let performer = Performer::new(&avatar).unwrap();
+        let mut placer = Placer::new(&avatar, Side::Right).unwrap();
+        let mut source = PlacerSource {
+            placer: &mut placer,
+            avatar: &avatar,
+            previous: None,
+        };
+        let score = performer.score(&mut source, &[hamnosys(BRUSH_CHEST)], &still());
+        let brush = score
+            .marks
+            .iter()
+            .find(|m| m.label.contains("brushed"))
+            .expect("a brushing moment");
+        assert_eq!(brush.wanted_distance, 0.0, "brushing touches");
+        let reference = score.hand(Side::Right).eval(brush.time);
+        let chain = &performer.hand(Side::Right).chain;
+        let planned =
+            reference.wrist + reference.rotation * chain.pinned(&reference.part, &reference.shape);
+        assert!(
+            planned.distance(brush.position) < 1e-4,
+            "{} planned {planned}",
+            avatar.name
+        );
+        // …and the hand, sampled finely, comes within the touch band of it.
+        let animation = perform(
+            &avatar,
+            &[hamnosys(BRUSH_CHEST)],
+            &PerformOptions {
+                fps: 120.0,
+                ..still()
+            },
+        );
+        let mark = animation
+            .targets
+            .iter()
+            .find(|m| m.label.contains("brushed"))
+            .unwrap();
+        let closest = animation
+            .frames()
+            .iter()
+            .map(|pose| {
+                avatar
+                    .skeleton
+                    .forward_kinematics(pose)
+                    .point(mark.hand_joint, mark.hand_offset)
+                    .distance(mark.position)
+            })
+            .fold(f32::INFINITY, f32::min);
+        assert!(
+            closest < 5e-3,
+            "{}: the hand passes {:.1} mm from the brushed place",
+            avatar.name,
+            closest * 1e3
+        );
+        let on_the_way = animation
+            .targets
+            .iter()
+            .filter(|m| m.time < mark.time)
+            .count();
+        assert!(on_the_way >= 1, "the initial posture comes first");
     }
 }

@@ -8,7 +8,7 @@ use glam::{Quat, Vec3};
 use super::shape::ShapeVector;
 use crate::avatar::JointId;
 use crate::notation::Span;
-use crate::phonology::{Posture, SignFlags};
+use crate::phonology::{Location, Posture, SignFlags};
 use crate::synth::{Side, WarningKind};
 
 /// A point fixed to the hand: the notated hand part (fingertip, palm centre, …).
@@ -18,6 +18,49 @@ pub struct HandPart {
     pub joint: JointId,
     /// Offset from that joint's centre in its rest-aligned frame (m).
     pub offset: Vec3,
+}
+
+/// The point of the hand kept on the planned path: one hand part, or on the way from one to
+/// another (a transition between signs that name different parts, a brushing contact), so
+/// that a change of part never makes the arm jump when the wrist cannot turn the hand as
+/// planned.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct PinnedPart {
+    /// The part at weight 0.
+    pub from: HandPart,
+    /// The part at weight 1.
+    pub to: HandPart,
+    /// How far from `from` to `to` (0–1).
+    pub weight: f32,
+}
+
+impl PinnedPart {
+    /// Just `part`.
+    pub fn at(part: HandPart) -> PinnedPart {
+        PinnedPart {
+            from: part,
+            to: part,
+            weight: 1.0,
+        }
+    }
+
+    /// The part a following movement starts from.
+    pub fn current(&self) -> HandPart {
+        if self.weight >= 0.5 {
+            self.to
+        } else {
+            self.from
+        }
+    }
+
+    /// On the way from this pin's current part to `to`, `weight` of the way.
+    pub fn toward(&self, to: HandPart, weight: f32) -> PinnedPart {
+        PinnedPart {
+            from: self.current(),
+            to,
+            weight,
+        }
+    }
 }
 
 /// Where the notated hand part should arrive.
@@ -92,4 +135,14 @@ pub trait PostureSource {
         now: [HandNow; 2],
         span: Option<Span>,
     ) -> PostureGoals;
+
+    /// Where `location` is for the hand performing the sign (`dominant`) or the other one,
+    /// and which part of that hand goes there: a place touched on the way (brushing). It
+    /// does not change what later target postures keep.
+    fn locate(
+        &mut self,
+        location: &Location,
+        flags: &SignFlags,
+        dominant: bool,
+    ) -> Option<PlaceGoal>;
 }

@@ -4,7 +4,7 @@
 
 use glam::Vec3;
 
-use super::goal::HandPart;
+use super::goal::{HandPart, PinnedPart};
 use super::shape::ShapeVector;
 use crate::avatar::{Avatar, JointId};
 use crate::synth::Side;
@@ -73,6 +73,18 @@ impl HandChain {
             joint: self.wrist,
             offset: Vec3::ZERO,
         }
+    }
+
+    /// The pinned point relative to the wrist centre (the blend of its two parts' points).
+    pub fn pinned(&self, pin: &PinnedPart, shape: &ShapeVector) -> Vec3 {
+        if pin.from == pin.to || pin.weight >= 1.0 {
+            return self.point(&pin.to, shape);
+        }
+        if pin.weight <= 0.0 {
+            return self.point(&pin.from, shape);
+        }
+        self.point(&pin.from, shape)
+            .lerp(self.point(&pin.to, shape), pin.weight)
     }
 
     /// Position of `part` relative to the wrist centre, in the hand's rest frame, for the

@@ -84,7 +84,7 @@ impl Performer {
                 wrist: elbow + bend * (wrist - elbow),
                 rotation: bend,
                 shape: ShapeVector::relaxed(),
-                part: chain.wrist_part(),
+                part: super::goal::PinnedPart::at(chain.wrist_part()),
             };
             Ok(PerformerHand {
                 side,
@@ -194,6 +194,9 @@ impl Performer {
         let mut warnings = Vec::new();
         let mut pose = Pose::rest(&self.avatar.skeleton);
         let mut last: [Option<(ArmPose, HandRef)>; 2] = [None, None];
+        // How far each hand's wrist moved into this frame (m): a hand passing a target
+        // quickly can only be sampled within half of that of it.
+        let mut travel = [0.0f32; 2];
         let mut frames = Vec::with_capacity(frame_count);
         for frame in 0..frame_count {
             let t = frame as f32 / fps;
@@ -209,9 +212,10 @@ impl Performer {
                     && unchanged(before, &now)
                 {
                     // A hand at rest or holding still: last frame's arm is this frame's.
+                    travel[k] = 0.0;
                     continue;
                 }
-                let offset = hand.chain.point(&now.part, &now.shape);
+                let offset = hand.chain.pinned(&now.part, &now.shape);
                 let pinned = now.wrist + now.rotation * offset;
                 let arm = place_hand_point_from(
                     &hand.rig,
@@ -222,6 +226,9 @@ impl Performer {
                     last[k].as_ref().map(|(arm, _)| arm.hand_rotation),
                 );
                 hand.joints.write(&arm, &now.shape.to_pose(), &mut pose);
+                travel[k] = last[k]
+                    .as_ref()
+                    .map_or(0.0, |(before, _)| before.wrist.distance(arm.wrist));
                 last[k] = Some((arm, now));
             }
             while next_mark < marks.len() && marks[next_mark].0 == frame {
@@ -234,7 +241,8 @@ impl Performer {
                     };
                     let offset = self.hands[k].chain.point(&part, &now.shape);
                     let span = score.mark_spans.get(marks[next_mark].1).copied().flatten();
-                    check_mark(mark, span, arm, offset, t, &mut warnings);
+                    let sampling = 0.5 * travel[k];
+                    check_mark(mark, span, arm, offset, sampling, t, &mut warnings);
                 }
                 next_mark += 1;
             }
@@ -294,22 +302,25 @@ pub(super) fn unperformable(
     animation
 }
 
-/// Report a target moment the hand did not meet.
+/// Report a target moment the hand did not meet (`sampling`: how far from it the nearest
+/// frame can be for a hand passing quickly, m).
 fn check_mark(
     mark: &TargetMark,
     span: Option<crate::notation::Span>,
     arm: &ArmPose,
     offset: Vec3,
+    sampling: f32,
     t: f32,
     out: &mut Vec<SynthWarning>,
 ) {
     let reached = arm.wrist + arm.hand_rotation * offset;
     let miss = reached.distance(mark.position);
-    let tolerance = if mark.wanted_distance <= 0.0 {
-        CONTACT_REPORT
-    } else {
-        LOCATION_REPORT
-    };
+    let tolerance = sampling
+        + if mark.wanted_distance <= 0.0 {
+            CONTACT_REPORT
+        } else {
+            LOCATION_REPORT
+        };
     if miss > tolerance {
         let kind = if !arm.reached() {
             WarningKind::Unreachable

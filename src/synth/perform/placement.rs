@@ -8,7 +8,7 @@ use super::goal::{GoalWarning, HandGoal, HandNow, PlaceGoal, PostureGoals, Postu
 use super::shape::ShapeVector;
 use crate::avatar::Avatar;
 use crate::notation::Span;
-use crate::phonology::{Posture, SignFlags};
+use crate::phonology::{Location, Posture, SignFlags};
 use crate::synth::place::{HandState, Placer, ResolvedPosture};
 
 /// Postures resolved by a [`Placer`] on one avatar.
@@ -67,5 +67,26 @@ impl PostureSource for PlacerSource<'_> {
         };
         self.previous = Some(resolved);
         goals
+    }
+
+    fn locate(
+        &mut self,
+        location: &Location,
+        flags: &SignFlags,
+        dominant: bool,
+    ) -> Option<PlaceGoal> {
+        let posture = Posture {
+            location: Some(location.clone()),
+            ..Posture::default()
+        };
+        let resolved = self
+            .placer
+            .resolve(self.avatar, self.previous.as_ref(), &posture, flags);
+        let state = if dominant {
+            Some(&resolved.dominant)
+        } else {
+            resolved.nondominant.as_ref()
+        };
+        state.and_then(|s| goal(s, true).place)
     }
 }

@@ -2,7 +2,7 @@
 
 use glam::{Quat, Vec3};
 
-use super::goal::HandPart;
+use super::goal::PinnedPart;
 use super::shape::ShapeVector;
 
 /// Where one hand should be at one moment: the wrist centre, the hand's world rotation from
@@ -16,19 +16,19 @@ pub struct HandRef {
     pub rotation: Quat,
     /// Joint angles of the hand.
     pub shape: ShapeVector,
-    /// The notated hand part.
-    pub part: HandPart,
+    /// The notated hand part, kept on the path.
+    pub part: PinnedPart,
 }
 
 impl HandRef {
     /// The state at `s` of the way from `self` to `other` (wrist and rotation at `s`, shape at
-    /// `shape_s`); the part is `other`'s.
+    /// `shape_s`); the pinned part moves to `other`'s with `s`.
     pub fn toward(&self, other: &HandRef, s: f32, shape_s: f32) -> HandRef {
         HandRef {
             wrist: self.wrist.lerp(other.wrist, s),
             rotation: self.rotation.slerp(other.rotation, s).normalize(),
             shape: self.shape.lerp(&other.shape, shape_s),
-            part: other.part,
+            part: self.part.toward(other.part.current(), s),
         }
     }
 
@@ -37,6 +37,8 @@ impl HandRef {
         self.wrist.is_finite()
             && self.rotation.is_finite()
             && self.shape.0.iter().all(|a| a.is_finite())
-            && self.part.offset.is_finite()
+            && self.part.from.offset.is_finite()
+            && self.part.to.offset.is_finite()
+            && self.part.weight.is_finite()
     }
 }

@@ -5,7 +5,7 @@
 use glam::{Quat, Vec3};
 
 use super::course::Course;
-use super::goal::{HandGoal, HandPart};
+use super::goal::{HandGoal, HandPart, PinnedPart, PlaceGoal};
 use super::hand_point::HandChain;
 use super::reference::HandRef;
 use super::shape::ShapeVector;
@@ -59,6 +59,12 @@ enum NodeKind {
         rotation_change: Quat,
         shape_end: ShapeVector,
         mark: Option<Box<LocalMark>>,
+    },
+    /// The inner node bent by `bulge · sin²(πu)` so it passes the brushed place half-way.
+    Brush {
+        inner: Box<Node>,
+        bulge: Vec3,
+        mark: Box<LocalMark>,
     },
     /// A straight glide between two references (returns between repetitions).
     Glide,
@@ -124,15 +130,48 @@ impl Resolver<'_> {
             }
             Track::Toward(inner, goal, note) => self.toward(inner, goal, note, start),
             Track::Repeat(inner, plan) => self.repeat(inner, plan, start),
+            Track::Brush(inner, place, note) => self.brush(inner, place, note, start),
+        }
+    }
+
+    fn brush(&self, inner: &Track, place: &PlaceGoal, note: &GoalNote, start: HandRef) -> Node {
+        let inner = self.resolve(inner, start);
+        let half = 0.5 * inner.duration;
+        let middle = inner.eval(half, self.side);
+        let offset = self.chain.point(&place.part, &middle.shape);
+        let wanted = place.target - middle.rotation * offset;
+        let bulge = if wanted.is_finite() {
+            wanted - middle.wrist
+        } else {
+            Vec3::ZERO
+        };
+        let mark = LocalMark {
+            time: half,
+            position: place.target,
+            part: place.part,
+            rotation: None,
+            wanted_distance: place.wanted_distance,
+            label: format!("{} (brushed)", place.label),
+            span: note.span,
+        };
+        Node {
+            duration: inner.duration,
+            start,
+            end: inner.end,
+            kind: NodeKind::Brush {
+                inner: Box::new(inner),
+                bulge,
+                mark: Box::new(mark),
+            },
         }
     }
 
     fn toward(&self, inner: &Track, goal: &HandGoal, note: &GoalNote, start: HandRef) -> Node {
-        let mut begin = start;
-        if let Some(place) = &goal.place {
-            begin.part = place.part;
-        }
-        let inner = self.resolve(inner, begin);
+        let inner = self.resolve(inner, start);
+        let part = goal
+            .place
+            .as_ref()
+            .map_or(inner.end.part.current(), |p| p.part);
         let rotation = goal.rotation.unwrap_or(inner.end.rotation).normalize();
         let shape = goal.shape.unwrap_or(inner.end.shape);
         let (wrist, mark) = match &goal.place {
@@ -159,11 +198,11 @@ impl Resolver<'_> {
             },
             rotation,
             shape,
-            part: inner.end.part,
+            part: PinnedPart::at(part),
         };
         Node {
             duration: inner.duration,
-            start: begin,
+            start,
             end,
             kind: NodeKind::Toward {
                 correction: end.wrist - inner.end.wrist,
@@ -361,11 +400,24 @@ impl Node {
                 let s = Course::MinJerk.progress(u);
                 let shape_s = Course::MinJerk.progress(u / HANDSHAPE_LEAD);
                 out.wrist += *correction * s;
+                out.part = out.part.toward(self.end.part.to, s);
                 out.rotation =
                     (Quat::IDENTITY.slerp(*rotation_change, s) * out.rotation).normalize();
                 out.shape = out
                     .shape
                     .plus_change(&inner.end.shape, &inner.end.shape.lerp(shape_end, shape_s));
+                out
+            }
+            NodeKind::Brush { inner, bulge, mark } => {
+                let mut out = inner.eval(t, side);
+                // sin²: full at the middle, and the bend starts and ends without a jolt.
+                let weight = (u * std::f32::consts::PI).sin().powi(2);
+                out.wrist += *bulge * weight;
+                out.part = PinnedPart {
+                    from: out.part.current(),
+                    to: mark.part,
+                    weight,
+                };
                 out
             }
             NodeKind::Glide => {
@@ -413,6 +465,12 @@ impl Node {
                 }
             }
             NodeKind::Scaled { inner, time, .. } => inner.marks(offset, scale * time, out),
+            NodeKind::Brush { inner, mark, .. } => {
+                inner.marks(offset, scale, out);
+                let mut m = (**mark).clone();
+                m.time = offset + m.time * scale;
+                out.push(m);
+            }
         }
     }
 }

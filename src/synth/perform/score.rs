@@ -137,7 +137,7 @@ impl Builder<'_, '_> {
         let chain = self.context.chains[index(side)];
         HandNow {
             side,
-            part_position: r.wrist + r.rotation * chain.point(&r.part, &r.shape),
+            part_position: r.wrist + r.rotation * chain.pinned(&r.part, &r.shape),
             rotation: r.rotation,
         }
     }
@@ -398,6 +398,7 @@ impl Builder<'_, '_> {
                 next_span,
                 random: &mut self.random,
                 warnings: Vec::new(),
+                depth: 0,
             };
             let HandsTrack {
                 dominant: track,

@@ -6,7 +6,7 @@
 use glam::Vec3;
 
 use super::course::Course;
-use super::goal::HandGoal;
+use super::goal::{HandGoal, PlaceGoal};
 use super::local_motion::{FingerPlay, WristOscillation};
 use super::path::Path;
 use crate::notation::Span;
@@ -86,6 +86,9 @@ pub enum Track {
     Toward(Box<Track>, Box<HandGoal>, GoalNote),
     /// Repeated.
     Repeat(Box<Track>, RepeatPlan),
+    /// The inner track bent so that, half-way, the hand part touches the place on the way
+    /// (brushing).
+    Brush(Box<Track>, Box<PlaceGoal>, GoalNote),
 }
 
 impl Track {
@@ -107,6 +110,9 @@ impl Track {
             Track::Par(parts) => Track::Par(parts.iter().map(|t| t.mirrored(axes)).collect()),
             Track::Toward(inner, goal, note) => {
                 Track::Toward(Box::new(inner.mirrored(axes)), goal.clone(), note.clone())
+            }
+            Track::Brush(inner, place, note) => {
+                Track::Brush(Box::new(inner.mirrored(axes)), place.clone(), note.clone())
             }
             Track::Repeat(inner, plan) => Track::Repeat(
                 Box::new(inner.mirrored(axes)),
@@ -133,28 +139,8 @@ impl Track {
                 .iter()
                 .map(Track::nominal_duration)
                 .fold(0.0, f32::max),
-            Track::Toward(inner, _, _) => inner.nominal_duration(),
+            Track::Toward(inner, _, _) | Track::Brush(inner, _, _) => inner.nominal_duration(),
             Track::Repeat(inner, plan) => inner.nominal_duration() * plan.performances as f32,
-        }
-    }
-
-    /// The same track with every stroke's duration multiplied by `factor`.
-    pub fn time_scaled(&self, factor: f32) -> Track {
-        match self {
-            Track::Stroke(stroke) => Track::Stroke(Stroke {
-                duration: stroke.duration * factor,
-                ..stroke.clone()
-            }),
-            Track::Seq(parts) => Track::Seq(parts.iter().map(|t| t.time_scaled(factor)).collect()),
-            Track::Par(parts) => Track::Par(parts.iter().map(|t| t.time_scaled(factor)).collect()),
-            Track::Toward(inner, goal, note) => Track::Toward(
-                Box::new(inner.time_scaled(factor)),
-                goal.clone(),
-                note.clone(),
-            ),
-            Track::Repeat(inner, plan) => {
-                Track::Repeat(Box::new(inner.time_scaled(factor)), plan.clone())
-            }
         }
     }
 }

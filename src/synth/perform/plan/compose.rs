@@ -7,6 +7,7 @@ use super::{HandsTrack, Planner};
 use crate::notation::Span;
 use crate::phonology::motion::{Motion, MotionKind};
 use crate::phonology::posture::Posture;
+use crate::phonology::{Contact, Location};
 use crate::synth::perform::course::Course;
 use crate::synth::perform::goal::HandGoal;
 use crate::synth::perform::path::Path;
@@ -22,8 +23,14 @@ const FUSED_FACTOR: f32 = 0.8;
 pub(super) fn plan_motion(p: &mut Planner<'_>, motion: &Motion, span: Option<Span>) -> HandsTrack {
     let common = &motion.common;
     let planned = match &motion.kind {
-        MotionKind::Directed(d) => p.symmetric(|p| p.directed(d, common, span), common.abs_motion),
-        MotionKind::Circular(c) => p.symmetric(|p| p.circular(c, common, span), common.abs_motion),
+        MotionKind::Directed(d) => {
+            let hands = p.symmetric(|p| p.directed(d, common, span), common.abs_motion);
+            p.brushing(hands, d.brushing.as_deref(), span)
+        }
+        MotionKind::Circular(c) => {
+            let hands = p.symmetric(|p| p.circular(c, common, span), common.abs_motion);
+            p.brushing(hands, c.brushing.as_deref(), span)
+        }
         MotionKind::Wrist { motion: m, size } => {
             p.symmetric(|p| p.wrist(*m, *size, common, span), common.abs_motion)
         }
@@ -76,15 +83,18 @@ pub(super) fn plan_motion(p: &mut Planner<'_>, motion: &Motion, span: Option<Spa
             HandsTrack::one(Track::hold(0.0))
         }
     };
-    if common.alternating || (p.flags.out_of_phase && is_repeated(motion)) {
+    if common.bouncing {
+        p.unsupported(
+            span,
+            "bouncing is not performed; the movement is made without it",
+        );
+    }
+    // The sign's own out-of-phase flag applies once, to each of its movements.
+    if common.alternating || (p.flags.out_of_phase && p.depth == 1) {
         alternate(planned)
     } else {
         planned
     }
-}
-
-fn is_repeated(motion: &Motion) -> bool {
-    matches!(motion.kind, MotionKind::Repeat(..))
 }
 
 /// The hands take turns: the other hand starts half a movement later, so one hand is at
@@ -187,6 +197,48 @@ impl Planner<'_> {
             .flags
             .both_hands
             .then(|| dominant.mirrored(self.mirror_axes(absolute)));
+        HandsTrack {
+            dominant,
+            nondominant,
+        }
+    }
+
+    /// A movement that brushes `location` on the way (each hand its own place).
+    pub(super) fn brushing(
+        &mut self,
+        hands: HandsTrack,
+        location: Option<&Location>,
+        span: Option<Span>,
+    ) -> HandsTrack {
+        let Some(location) = location else {
+            return hands;
+        };
+        // Brushing is contact on the way: a site written without a contact is touched.
+        let mut location = location.clone();
+        match &mut location {
+            Location::BodyArm(body) if body.contact.is_none() => {
+                body.contact = Some(Contact::Touch)
+            }
+            Location::Hand(hand) if hand.contact.is_none() => hand.contact = Some(Contact::Touch),
+            _ => {}
+        }
+        let location = &location;
+        let flags = self.flags;
+        let wrap = |p: &mut Self, track: Track, dominant: bool| match p
+            .source
+            .locate(location, &flags, dominant)
+        {
+            Some(place) => Track::Brush(Box::new(track), Box::new(place), GoalNote { span }),
+            None => {
+                p.unsupported(
+                    span,
+                    "the brushed place could not be found; the movement passes without touching",
+                );
+                track
+            }
+        };
+        let dominant = wrap(self, hands.dominant, true);
+        let nondominant = hands.nondominant.map(|t| wrap(self, t, false));
         HandsTrack {
             dominant,
             nondominant,

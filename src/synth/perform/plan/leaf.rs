@@ -109,12 +109,6 @@ impl Planner<'_> {
             duration = WAVE_STROKE * size_factor(size);
             default_course = Course::Cruise;
         }
-        if motion.brushing.is_some() {
-            self.unsupported(
-                span,
-                "brushing contact on the way is not performed yet; the movement passes without touching",
-            );
-        }
         if motion.define_name.is_some() {
             self.unsupported(
                 span,
@@ -206,12 +200,6 @@ impl Planner<'_> {
             oscillation,
         })
         .mirrored(self.world_axes);
-        if motion.brushing.is_some() {
-            self.unsupported(
-                span,
-                "brushing contact on the way is not performed yet; the circle passes without touching",
-            );
-        }
         if motion.define_name.is_some() {
             self.unsupported(
                 span,

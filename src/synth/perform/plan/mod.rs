@@ -18,6 +18,10 @@ use crate::notation::Span;
 use crate::phonology::{Motion, SignFlags};
 use crate::synth::WarningKind;
 
+/// Deepest nesting of motions planned: real signs nest 3–4 levels (par(seq(split …)));
+/// a file nesting hundreds must not exhaust the stack.
+const MAX_DEPTH: usize = 32;
+
 /// A problem found while planning, located on the notation when the span is known.
 #[derive(Clone, Debug, PartialEq)]
 pub struct PlanWarning {
@@ -69,13 +73,22 @@ pub struct Planner<'a> {
     pub random: &'a mut SplitMix64,
     /// Problems found.
     pub warnings: Vec<PlanWarning>,
+    /// How deep in the motion tree planning is (1 = one of the sign's own movements).
+    pub depth: usize,
 }
 
 impl Planner<'_> {
     /// Plan `motion` for both hands.
     pub fn plan(&mut self, motion: &Motion) -> HandsTrack {
         let span = self.take_span();
-        compose::plan_motion(self, motion, span)
+        if self.depth >= MAX_DEPTH {
+            self.unsupported(span, "movements nested this deeply are not performed");
+            return HandsTrack::one(Track::hold(0.0));
+        }
+        self.depth += 1;
+        let planned = compose::plan_motion(self, motion, span);
+        self.depth -= 1;
+        planned
     }
 
     /// The span of the next motion node in pre-order.
