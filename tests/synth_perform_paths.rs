@@ -91,7 +91,7 @@ fn circle_check(notation: &str, normal: Vec3, plane: (Vec3, Vec3)) {
         let (centre, radius) = fit_circle(&flat);
         let wanted = CIRCLE_RADIUS_HAND_LENGTHS * avatar.measurements.hand_length;
         assert!(
-            (radius - wanted).abs() < 0.05 * wanted,
+            (radius - wanted).abs() < 0.02 * wanted,
             "{} {notation}: radius {radius:.4} m, notated {wanted:.4} m",
             avatar.name
         );
@@ -100,9 +100,17 @@ fn circle_check(notation: &str, normal: Vec3, plane: (Vec3, Vec3)) {
             .map(|p| (p.distance(centre) - radius).abs())
             .fold(0.0, f32::max);
         assert!(
-            worst < 2e-3,
+            worst < 1e-3,
             "{} {notation}: {:.1} mm off the fitted circle",
             avatar.name,
+            worst * 1e3
+        );
+        eprintln!(
+            "{} {notation}: off-plane {:.2} mm, radius {:.1} mm (notated {:.1}), worst off-circle {:.2} mm",
+            avatar.name,
+            spread * 1e3,
+            radius * 1e3,
+            wanted * 1e3,
             worst * 1e3
         );
         // The whole circle is travelled: the path's angular extent round the centre.
@@ -244,6 +252,7 @@ fn a_left_right_symmetric_sign_mirrors_the_hands() {
             joint(&avatar, "l_radiocarpal"),
         );
         let mut moved = 0.0f32;
+        let mut worst = 0.0f32;
         let first = avatar.skeleton.forward_kinematics(&animation.frames()[0]);
         // The body's mid-sagittal plane (the H-Anim centres are not exactly symmetric about x = 0).
         let midline = 0.5
@@ -265,7 +274,9 @@ fn a_left_right_symmetric_sign_mirrors_the_hands() {
                 avatar.name
             );
             moved = moved.max(r.distance(first.positions[right.0]));
+            worst = worst.max(r.distance(mirrored));
         }
+        eprintln!("{}: mirror error up to {:.2} mm", avatar.name, worst * 1e3);
         assert!(moved > 0.2, "the hands moved {moved:.2} m");
     }
 }

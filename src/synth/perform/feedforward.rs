@@ -18,9 +18,10 @@ use super::timeline::HandTimeline;
 /// Step of the central differences (s): 10 ms, well below the 0.2 s shortest transition
 /// (truncation error ~ (h/T)²) and well above f32 rounding of positions (1e-7 m / h³).
 pub const DIFFERENCE_STEP: f32 = 0.01;
-/// Largest position correction (m): the lead's own error is a few millimetres; anything
-/// larger comes from a kink in the plan and is left to the spring.
-pub const MAX_POSITION_CORRECTION: f32 = 0.02;
+/// Largest position correction (m): a plain one-revolution circle needs 3 cm (its peak
+/// centripetal acceleration over ω²); more than 5 cm only comes from a kink in the plan (a
+/// halt's sudden stop), which is left to the spring.
+pub const MAX_POSITION_CORRECTION: f32 = 0.05;
 /// Largest rotation or joint-angle correction (radians).
 pub const MAX_ANGLE_CORRECTION: f32 = 0.1;
 
