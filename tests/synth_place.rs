@@ -50,15 +50,20 @@ fn part_position(world: &WorldPose, state: &HandState) -> Vec3 {
     world.point(state.hand_joint, state.hand_offset)
 }
 
-/// The index fingertip of a `finger2` hand pointing up and back at the face.
-const TOUCH_NOSE: &str = "hamfinger2,hamextfingerui,hampalml,hamnose,hamtouch";
+/// A `finger2` hand pointing back at the face from the dominant side, palm down and out:
+/// the index fingertip is the part that meets the nose (no hand part is notated).
+const TOUCH_NOSE: &str = "hamfinger2,hamextfingeril,hampalmdr,hamnose,hamtouch";
 
 #[test]
 fn touching_the_nose_puts_the_index_fingertip_on_the_nose_on_both_avatars_with_either_hand() {
     for avatar in avatars() {
         let nose = avatar.site("nose").unwrap().rest_position(&avatar.skeleton);
-        {
-            let (prefix, dominant, hand) = ("", Side::Right, Side::Right);
+        for (prefix, dominant, hand) in [
+            ("", Side::Right, Side::Right),
+            ("hamnondominant,", Side::Right, Side::Left),
+            ("", Side::Left, Side::Left),
+            ("hamnondominant,", Side::Left, Side::Right),
+        ] {
             let spec = sign(&format!("{prefix}{TOUCH_NOSE}"));
             let (placer, resolved) = resolve(&avatar, dominant, &spec);
             let state = &resolved.dominant;
@@ -79,6 +84,153 @@ fn touching_the_nose_puts_the_index_fingertip_on_the_nose_on_both_avatars_with_e
                     .iter()
                     .any(|w| w.kind == signloom::synth::WarningKind::ContactMissed),
                 "{:?}",
+                resolved.warnings
+            );
+        }
+    }
+}
+
+/// How far a point is outside the chest and abdomen (m; negative inside).
+fn torso_clearance(avatar: &Avatar, point: Vec3) -> f32 {
+    ["chest", "abdomen"]
+        .iter()
+        .map(|name| {
+            let part = avatar.geometry.part(name).expect("torso part");
+            avatar.geometry.rest_shape(part).signed_distance(point)
+        })
+        .fold(f32::INFINITY, f32::min)
+}
+
+#[test]
+fn reaching_across_the_body_keeps_the_elbow_outside_the_torso() {
+    for avatar in avatars() {
+        for (names, site) in [
+            (
+                "hamflathand,hamextfingeru,hampalmr,hamlrat,hamshoulders,hamtouch",
+                "shoulders_left_at",
+            ),
+            (
+                "hamfinger2,hamextfingerul,hampalml,hamlrat,hamcheek,hamtouch",
+                "cheek_left_at",
+            ),
+        ] {
+            let (placer, resolved) = resolve(&avatar, Side::Right, &sign(names));
+            let w = world(&avatar, &placer, &resolved);
+            let state = &resolved.dominant;
+            let goal = avatar.site(site).unwrap().rest_position(&avatar.skeleton);
+            let d = part_position(&w, state).distance(goal);
+            assert!(d < 1e-3, "{} {names}: {:.1} mm off", avatar.name, d * 1e3);
+            let elbow = w.positions[avatar.skeleton.joint("r_elbow").unwrap().0];
+            let clearance = torso_clearance(&avatar, elbow);
+            assert!(
+                clearance > 0.02,
+                "{} {names}: elbow {:.0} mm from the torso surface",
+                avatar.name,
+                clearance * 1e3
+            );
+        }
+    }
+}
+
+/// The default avatar's hands are the H-Anim humanoid's, whose left and right knuckles are not
+/// exact mirror images: the rest hand frames differ by 0.7°, and so do mirrored rotations.
+const HAND_ASYMMETRY: f32 = 1.0_f32.to_radians();
+
+#[test]
+fn symmetric_postures_mirror_across_the_midplane() {
+    for avatar in avatars() {
+        let midplane = avatar
+            .neutral_space
+            .point(
+                signloom::avatar::BodyLocation::Chest,
+                signloom::avatar::Lateral::Centre,
+                signloom::avatar::Distance::Neutral,
+            )
+            .unwrap()
+            .position
+            .x;
+        for names in [
+            "hamsymmlr,hamflathand,hamextfingero,hampalml,hamneutralspace",
+            "hamsymmlr,hamfinger2,hamextfingerol,hampalmd,hamchest",
+            "hamsymmlr,hamflathand,hamextfingeru,hampalml,hamstomach,hamarmextended",
+        ] {
+            let (placer, resolved) = resolve(&avatar, Side::Right, &sign(names));
+            let other = resolved.nondominant.as_ref().expect("two hands");
+            let w = world(&avatar, &placer, &resolved);
+            let right = part_position(&w, &resolved.dominant);
+            let left = part_position(&w, other);
+            let mirrored = Vec3::new(2.0 * midplane - right.x, right.y, right.z);
+            assert!(
+                left.distance(mirrored) < 1e-3,
+                "{} {names}: left {left} vs mirrored right {mirrored}",
+                avatar.name
+            );
+            // The hands themselves mirror: the left hand's rotation is the reflection of the
+            // right's (x → −x reverses the y and z components of the quaternion's axis).
+            let q = resolved.dominant.rotation;
+            let reflected = glam::Quat::from_xyzw(q.x, -q.y, -q.z, q.w);
+            assert!(
+                other.rotation.angle_between(reflected) < HAND_ASYMMETRY,
+                "{} {names}: rotations do not mirror ({:.2}°)",
+                avatar.name,
+                other.rotation.angle_between(reflected).to_degrees()
+            );
+        }
+    }
+}
+
+#[test]
+fn close_keeps_the_hand_part_a_finger_breadth_off_the_site_and_touch_does_not() {
+    for avatar in avatars() {
+        let nose = avatar.site("nose").unwrap();
+        let (position, normal) = (nose.rest_position(&avatar.skeleton), nose.normal);
+        for (contact, wanted) in [
+            ("hamclose", avatar.distances.close),
+            ("hamtouch", avatar.distances.touch),
+        ] {
+            let names = format!("hamfinger2,hamextfingeril,hampalmdr,hamnose,{contact}");
+            let (placer, resolved) = resolve(&avatar, Side::Right, &sign(&names));
+            let state = &resolved.dominant;
+            assert!((state.wanted_distance - wanted).abs() < 1e-6);
+            let w = world(&avatar, &placer, &resolved);
+            let part = part_position(&w, state);
+            let off = part - position;
+            assert!(
+                (off.length() - wanted).abs() < 1e-3 && (off.dot(normal) - wanted).abs() < 1e-3,
+                "{} {contact}: the fingertip is {:.1} mm from the nose, wanted {:.1} mm",
+                avatar.name,
+                off.length() * 1e3,
+                wanted * 1e3
+            );
+        }
+        assert!(avatar.distances.close > 0.01);
+    }
+}
+
+#[test]
+fn a_location_on_the_other_hand_brings_the_fingertip_to_its_posed_palm() {
+    for avatar in avatars() {
+        for dominant in [Side::Right, Side::Left] {
+            let spec = sign("hamfinger2,hamextfingerd,hampalmd,hampalm,hamtouch");
+            let (placer, resolved) = resolve(&avatar, dominant, &spec);
+            let base = resolved
+                .nondominant
+                .as_ref()
+                .expect("the other hand is the base");
+            assert_eq!(base.side, dominant.opposite());
+            let state = &resolved.dominant;
+            assert!(state.label.contains("digit2_tip"), "{}", state.label);
+            let w = world(&avatar, &placer, &resolved);
+            let palm = avatar
+                .site(&format!("{}palm", dominant.opposite().prefix()))
+                .unwrap();
+            let palm_position = w.point(palm.parent, palm.offset);
+            let d = part_position(&w, state).distance(palm_position);
+            assert!(
+                d < 1e-3,
+                "{} {dominant:?}: fingertip {:.1} mm from the other palm ({:?})",
+                avatar.name,
+                d * 1e3,
                 resolved.warnings
             );
         }

@@ -6,7 +6,8 @@ use signloom::avatar::{Avatar, AvatarLibrary, Pose};
 use signloom::phonology::Handshape as BaseForm;
 use signloom::synth::Side;
 use signloom::synth::handshape::{HandshapeSpec, solve_handshape};
-use signloom::synth::place::posture::{fingertip, place_hand_point, write_arm};
+use signloom::synth::place::hand_point::place_hand_point;
+use signloom::synth::place::posture::{fingertip, write_arm};
 use signloom::synth::rig::{arm_environment, arm_rig, hand_geometry};
 
 fn avatars() -> Vec<Avatar> {
@@ -44,20 +45,31 @@ fn touch(avatar: &Avatar, side: Side, site: &str, hand_rotation: Quat) -> (Pose,
     (pose, world.end_sites[index].distance(target), arm.reached())
 }
 
-/// Fingers up (rest fingers point down: a half turn about the forward axis... then palm
-/// toward the midline), expressed per side.
-fn fingers_up(side: Side) -> Quat {
-    // Rotating 150° about the body's forward axis (+Z) lifts the hanging hand up and across
-    // to the front of the face; the sign mirrors per side so both hands swing inward.
-    Quat::from_rotation_z(-side.sign() * 150f32.to_radians())
-        * Quat::from_rotation_y(side.sign() * 0.3)
+/// The index pointing back at the face from the hand's own side, palm down and out
+/// (HamNoSys `hamextfingeril,hampalmdr` for the right hand, mirrored for the left): a
+/// rotation the wrist reaches at the nose.
+fn pointing_at_the_face(side: Side) -> Quat {
+    use signloom::phonology::{Direction, HandConfig};
+    use signloom::synth::orientation::{HandFrame, hand_rotation};
+    let avatar = &avatars()[0];
+    let geometry = hand_geometry(avatar, side).unwrap();
+    let (fingers, palm) = match side {
+        Side::Right => ("il", "dr"),
+        Side::Left => ("ir", "dl"),
+    };
+    let config = HandConfig {
+        ext_finger_dir: Some(Direction::parse(fingers).unwrap()),
+        palm_dir: Some(Direction::parse(palm).unwrap()),
+        ..HandConfig::default()
+    };
+    hand_rotation(&HandFrame::at_rest(&geometry, side), &config).unwrap()
 }
 
 #[test]
 fn touching_the_nose_brings_the_fingertip_within_a_millimetre_on_both_avatars() {
     for avatar in avatars() {
         for side in [Side::Right, Side::Left] {
-            let (_, d, reached) = touch(&avatar, side, "nose", fingers_up(side));
+            let (_, d, reached) = touch(&avatar, side, "nose", pointing_at_the_face(side));
             assert!(reached, "{} {side:?}: nose out of reach", avatar.name);
             assert!(
                 d < 1e-3,
@@ -80,7 +92,7 @@ fn reaching_the_opposite_shoulder_keeps_the_elbow_outside_the_chest() {
             } else {
                 "shoulders_right_at"
             };
-            let (pose, d, _) = touch(&avatar, side, other, fingers_up(side));
+            let (pose, d, _) = touch(&avatar, side, other, pointing_at_the_face(side));
             assert!(
                 d < 1e-3,
                 "{} {side:?}: fingertip {:.2} mm off",
@@ -114,9 +126,14 @@ fn both_hands_on_mirrored_sites_mirror() {
         avatar,
         Side::Right,
         "nose_right_at",
-        fingers_up(Side::Right),
+        pointing_at_the_face(Side::Right),
     );
-    let (left, _, _) = touch(avatar, Side::Left, "nose_left_at", fingers_up(Side::Left));
+    let (left, _, _) = touch(
+        avatar,
+        Side::Left,
+        "nose_left_at",
+        pointing_at_the_face(Side::Left),
+    );
     let wr = avatar.skeleton.forward_kinematics(&right);
     let wl = avatar.skeleton.forward_kinematics(&left);
     let at = |w: &signloom::avatar::WorldPose, name: &str| {

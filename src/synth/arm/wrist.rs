@@ -77,6 +77,10 @@ pub fn split_hand_rotation(
     let pronation = FOREARM_PRONATION.clamp(twist_angle * side.sign());
     let twist_rotation = Quat::from_axis_angle(d, pronation * side.sign());
     let swing = twist_rotation.conjugate() * local;
+    // The short way round: q and −q are the same rotation, but the scaled axis of a
+    // quaternion with w < 0 is the long way (angle > π), which would put the flexion and
+    // deviation on the wrong side (and make mirrored hands differ).
+    let swing = if swing.w < 0.0 { -swing } else { swing };
     let vector = swing.to_scaled_axis();
     let swing_vector = vector - d * vector.dot(d);
     let flexion = WRIST_FLEXION.clamp(swing_vector.dot(d.cross(p)));
@@ -102,5 +106,22 @@ fn wrap_angle(a: f32) -> f32 {
         wrapped + std::f32::consts::TAU
     } else {
         wrapped
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn a_rotation_and_its_negated_quaternion_split_alike() {
+        let rest = HandRestAxes::along_forearm(Side::Right, Vec3::new(0.0, 0.3, 0.0), Vec3::ZERO);
+        // Wrist flexed 60° and pronated 30°: inside every limit.
+        let wanted = Quat::from_axis_angle(Vec3::NEG_Y, -30f32.to_radians())
+            * Quat::from_axis_angle(Vec3::Z, 60f32.to_radians());
+        for q in [wanted, -wanted] {
+            let split = split_hand_rotation(Side::Right, Quat::IDENTITY, q, &rest);
+            assert!(split.error < 1e-3, "{}", split.error.to_degrees());
+        }
     }
 }

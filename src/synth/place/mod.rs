@@ -19,10 +19,12 @@
 
 pub mod config;
 pub mod hand_frames;
+pub mod hand_point;
 mod location;
 mod orient;
 mod parts;
 mod placer;
+mod point_reach;
 pub mod posture;
 mod resolve;
 mod shapes;

@@ -4,9 +4,10 @@ use glam::{Quat, Vec3};
 
 use super::config::{self, Mirror};
 use super::hand_frames::{HandFrames, HandJoints};
+use super::hand_point::{PointRequest, place_hand_point_from, wrist_friendly_offset};
 use super::orient::{self, OrientationDefaults};
 use super::parts::HandPart;
-use super::posture::{place_hand_point_from, write_arm};
+use super::posture::write_arm;
 use super::shapes::{ShapeCache, ShapeRequest};
 use super::state::{HandState, PlaceWarning, ResolvedPosture};
 use crate::avatar::{Avatar, Pose};
@@ -207,14 +208,13 @@ impl Placer {
     /// [`HandState::hand_point`] under the returned rotation with `target` to see the miss.
     pub fn solve_arm_at(&self, state: &HandState, target: Vec3, warm: Option<&ArmPose>) -> ArmPose {
         let limb = self.limb(state.side);
-        place_hand_point_from(
-            &limb.rig,
-            &self.environment,
-            state.hand_point,
+        let request = PointRequest {
+            hand_point: state.hand_point,
             target,
-            state.rotation,
-            warm.map(|arm| arm.hand_rotation),
-        )
+            hand_rotation: state.rotation,
+            swivel_offset: state.swivel_offset,
+        };
+        place_hand_point_from(&limb.rig, &self.environment, &request, warm)
     }
 
     /// Write both hands' arms (as solved at resolve time) and handshapes into `pose`; the
@@ -254,14 +254,20 @@ impl Placer {
             contact,
         } = aim;
         let limb = self.limb(side);
-        let arm = place_hand_point_from(
+        let swivel_offset = wrist_friendly_offset(
             &limb.rig,
             &self.environment,
             part.point,
             spot.target,
             rotation,
-            None,
         );
+        let request = PointRequest {
+            hand_point: part.point,
+            target: spot.target,
+            hand_rotation: rotation,
+            swivel_offset,
+        };
+        let arm = place_hand_point_from(&limb.rig, &self.environment, &request, None);
         let label = format!("{}; {}", spot.label, part.name);
         let state = HandState {
             side,
@@ -275,6 +281,7 @@ impl Placer {
             approach: spot.approach,
             wanted_distance: spot.distance,
             label,
+            swivel_offset,
             arm,
             frames,
         };

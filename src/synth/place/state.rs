@@ -64,6 +64,9 @@ pub struct HandState {
     pub wanted_distance: f32,
     /// What the target is, for overlays and warnings ("nose, touch").
     pub label: String,
+    /// How far the elbow is swivelled from the seed's rules so the wrist can turn the hand as
+    /// wanted (radians); kept along a movement so the elbow moves continuously.
+    pub swivel_offset: f32,
     /// The arm solved for `target` at resolve time; the performer's warm start.
     pub arm: ArmPose,
     /// The posed hand's joint frames relative to the wrist (for sites on this hand).

@@ -1,0 +1,244 @@
+//! Putting a point of the hand (a fingertip, the palm) on a target with the hand turned as
+//! wanted, as far as the wrist allows, with an elbow placed so the wrist can.
+//!
+//! Three steps, each cheap:
+//! 1. The swivel: the seed's rules choose the elbow from the wrist position alone, which can
+//!    leave the wrist unable to turn the hand as notated (a fingers-up hand in front of the
+//!    chest needs the elbow out and low). [`wrist_friendly_offset`] finds, once per posture,
+//!    how far to turn the elbow about the shoulder–wrist axis from the rules' angle: the
+//!    forearm sweeps a cone as the elbow swivels, and the closed-form angle that brings it
+//!    nearest the hand's own axis (least wrist swing) is tried in thirds, keeping the first
+//!    that reaches the rotation (or the closest). The offset is kept with the hand, so along
+//!    a movement the elbow follows the rules' continuous angle plus a constant.
+//! 2. The wrist target: hand point minus the turned hand offset; one IK solve reaches it
+//!    exactly when the rotation is reachable (the usual case).
+//! 3. Otherwise the wrist's angles are held and the point, now riding on the forearm, is
+//!    placed in closed form ([`reach_point`]); asking instead each round for the rotation the
+//!    previous round reached does not converge (the reachable rotation changes with the
+//!    forearm, which moves with the wrist).
+
+use glam::{Quat, Vec3};
+
+use super::point_reach::reach_point;
+use crate::synth::arm::solve::ORIENTATION_TOLERANCE;
+use crate::synth::arm::{
+    ArmEnvironment, ArmPose, ArmRequest, ArmRig, ElbowCircle, clavicle_help, preferred_swivel,
+    solve_arm, split_hand_rotation,
+};
+
+/// Rounds of "hold the reached wrist angles, place the point exactly, re-aim from the new
+/// forearm" when the wanted rotation is beyond the wrist's limits: the first places the point,
+/// the others only bring the hand closer to the wanted rotation (each is one closed-form
+/// solve); 3 rounds, after which the gain seen is below 1°.
+const HELD_ROTATION_ROUNDS: usize = 3;
+/// A placement that misses by this much less (m) is better whatever its orientation: 0.1 mm.
+const REACH_MARGIN: f32 = 1e-4;
+/// Among placements that reach, a later candidate must turn the hand this much closer to
+/// the wanted rotation to be taken (radians, 5°): near-equal candidates can be very different
+/// arm postures, and preferring the earlier one keeps mirrored and neighbouring targets on
+/// the same choice.
+const ORIENTATION_MARGIN: f32 = 5.0_f32.to_radians();
+/// Placement is exact once the hand point is this close to its target (m): 0.01 mm.
+const PLACEMENT_TOLERANCE: f32 = 1e-5;
+/// Fractions of the least-swing swivel change tried, smallest first: the elbow moves no
+/// further from the seed's natural angle than the wrist needs.
+const SWIVEL_FRACTIONS: [f32; 3] = [1.0 / 3.0, 2.0 / 3.0, 1.0];
+
+/// One placement: which point of the hand, where, turned how, and the elbow's offset from
+/// the seed's swivel angle.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct PointRequest {
+    /// The hand point relative to the wrist centre, hand rest frame (m).
+    pub hand_point: Vec3,
+    /// Where it must be (m, world).
+    pub target: Vec3,
+    /// The wanted hand rotation (world, from rest).
+    pub hand_rotation: Quat,
+    /// Added to the seed's swivel angle (radians), from [`wrist_friendly_offset`].
+    pub swivel_offset: f32,
+}
+
+/// The seed's swivel angle for a wrist at `wrist`, plus `offset`; `None` (the rules alone)
+/// when the offset is zero.
+fn swivel_for(rig: &ArmRig, wrist: Vec3, offset: f32) -> Option<f32> {
+    (offset != 0.0).then(|| preferred(rig, wrist) + offset)
+}
+
+fn preferred(rig: &ArmRig, wrist: Vec3) -> f32 {
+    let help = clavicle_help(
+        rig.sternoclavicular,
+        rig.shoulder,
+        wrist,
+        rig.midline,
+        rig.lengths,
+        rig.side,
+        &rig.body,
+    );
+    let circle = ElbowCircle::new(help.shoulder, rig.lengths, wrist, rig.side, &rig.body);
+    preferred_swivel(
+        help.shoulder,
+        circle.wrist,
+        rig.midline,
+        rig.lengths.upper_arm + rig.lengths.forearm,
+        rig.side,
+        &rig.body,
+    )
+}
+
+/// How far (radians) to swivel the elbow from the seed's angle so that the wrist can turn
+/// the hand as wanted at this target; 0 when it can already.
+pub fn wrist_friendly_offset(
+    rig: &ArmRig,
+    environment: &ArmEnvironment,
+    hand_point: Vec3,
+    target: Vec3,
+    hand_rotation: Quat,
+) -> f32 {
+    let wrist = target - hand_rotation * hand_point;
+    let request = ArmRequest {
+        wrist,
+        hand_rotation: Some(hand_rotation),
+        swivel: None,
+        use_clavicle: true,
+    };
+    let natural = solve_arm(rig, environment, &request);
+    if natural.orientation_error <= ORIENTATION_TOLERANCE {
+        return 0.0;
+    }
+    let axis = (natural.wrist - natural.shoulder).normalize_or_zero();
+    let perpendicular = |v: Vec3| v - axis * v.dot(axis);
+    let forearm = perpendicular((natural.wrist - natural.elbow).normalize_or_zero());
+    let hand_axis = perpendicular(hand_rotation * rig.hand_rest.distal);
+    if forearm.length() < 1e-3 || hand_axis.length() < 1e-3 {
+        return 0.0;
+    }
+    // Turning the arm about the shoulder–wrist axis by δ turns the forearm by δ about it;
+    // +ψ turns about +axis on the left arm and −axis on the right.
+    let delta = axis
+        .dot(forearm.cross(hand_axis))
+        .atan2(forearm.dot(hand_axis))
+        * rig.side.sign();
+    let rules = preferred(rig, wrist);
+    let mut best = (natural.orientation_error, natural.swivel - rules);
+    for fraction in SWIVEL_FRACTIONS {
+        let arm = solve_arm(
+            rig,
+            environment,
+            &ArmRequest {
+                swivel: Some(natural.swivel + fraction * delta),
+                ..request
+            },
+        );
+        if arm.constraints_violated && !natural.constraints_violated {
+            continue;
+        }
+        if arm.orientation_error < best.0 {
+            best = (arm.orientation_error, arm.swivel - rules);
+        }
+        if arm.orientation_error <= ORIENTATION_TOLERANCE {
+            break;
+        }
+    }
+    best.1
+}
+
+/// Solve the arm so that `hand_point` (relative to the wrist in the hand's rest frame, e.g.
+/// a fingertip from `HandPose::tips`) lands on `target` with the hand turned by
+/// `hand_rotation` (world, from rest) as far as the wrist allows, the elbow by the seed's
+/// rules alone.
+pub fn place_hand_point(
+    rig: &ArmRig,
+    environment: &ArmEnvironment,
+    hand_point: Vec3,
+    target: Vec3,
+    hand_rotation: Quat,
+) -> ArmPose {
+    let request = PointRequest {
+        hand_point,
+        target,
+        hand_rotation,
+        swivel_offset: 0.0,
+    };
+    place_hand_point_from(rig, environment, &request, None)
+}
+
+/// Place a hand point as `request` says, warm-started from the previous frame's arm when a
+/// target moves along a path: the first wrist target then already allows for the wrist's
+/// limits (and when the wanted rotation is beyond them, the previous frame's wrist angles
+/// are tried first), so the search usually ends after one or two solves. The pose's
+/// `orientation_error` is against `request.hand_rotation`.
+pub fn place_hand_point_from(
+    rig: &ArmRig,
+    environment: &ArmEnvironment,
+    request: &PointRequest,
+    warm: Option<&ArmPose>,
+) -> ArmPose {
+    let PointRequest {
+        hand_point,
+        target,
+        hand_rotation,
+        swivel_offset,
+    } = *request;
+    let first_guess = warm.map_or(hand_rotation, |arm| arm.hand_rotation);
+    let wrist = target - first_guess * hand_point;
+    let first = solve_arm(
+        rig,
+        environment,
+        &ArmRequest {
+            wrist,
+            hand_rotation: Some(hand_rotation),
+            swivel: swivel_for(rig, wrist, swivel_offset),
+            use_clavicle: true,
+        },
+    );
+    let miss = |arm: &ArmPose| (arm.wrist + arm.hand_rotation * hand_point).distance(target);
+    if miss(&first) < PLACEMENT_TOLERANCE {
+        return first;
+    }
+    let untwisted = |arm: &ArmPose| {
+        let twist = Quat::from_axis_angle(rig.hand_rest.distal, arm.pronation * rig.side.sign());
+        (arm.forearm_rotation * twist.conjugate()).normalize()
+    };
+    let place = |held: Quat, hint: f32| reach_point(rig, environment, held, request, hint);
+    // Along a path, the wrist angles of the previous frame usually still place the point.
+    if let Some(previous) = warm {
+        let arm = place(
+            untwisted(previous).conjugate() * previous.hand_rotation,
+            previous.elbow_flexion,
+        );
+        if miss(&arm) < PLACEMENT_TOLERANCE {
+            return arm;
+        }
+    }
+    let better = |a: &ArmPose, b: &ArmPose| {
+        let (ma, mb) = (miss(a), miss(b));
+        if (ma - mb).abs() > REACH_MARGIN {
+            ma < mb
+        } else {
+            a.orientation_error + ORIENTATION_MARGIN < b.orientation_error
+        }
+    };
+    // Candidate held rotations: what the first solve reached, the same forearm twist with
+    // the wrist straight, and the hand in line with the forearm. The one that places the
+    // point and turns the hand closest to the wanted rotation is refined.
+    let reached = untwisted(&first).conjugate() * first.hand_rotation;
+    let twist_only = Quat::from_axis_angle(rig.hand_rest.distal, first.pronation * rig.side.sign());
+    let mut best = first;
+    for held in [reached, twist_only, Quat::IDENTITY] {
+        let arm = place(held, first.elbow_flexion);
+        if better(&arm, &best) {
+            best = arm;
+        }
+    }
+    for _ in 0..HELD_ROTATION_ROUNDS {
+        let forearm = untwisted(&best);
+        let reachable =
+            split_hand_rotation(rig.side, forearm, hand_rotation, &rig.hand_rest).achieved;
+        let arm = place(forearm.conjugate() * reachable, best.elbow_flexion);
+        if !better(&arm, &best) {
+            break;
+        }
+        best = arm;
+    }
+    best
+}
