@@ -1,5 +1,6 @@
 //! Synthesis kernels: one controller step, one rotation-channel step, one arm IK solve,
-//! one handshape solve (plain, and a pinch whose thumb is solved onto the finger).
+//! one handshape solve (plain, and a pinch whose thumb is solved onto the finger), and the
+//! static-posture layer: resolving a sign's posture and re-solving its arm along a path.
 
 use std::hint::black_box;
 
@@ -101,5 +102,40 @@ fn bench(c: &mut Criterion) {
     });
 }
 
-criterion_group!(benches, bench);
+/// A touch-nose sign and a two-handed sign with a location on the other hand, parsed and
+/// lowered, resolved on the default avatar (shapes cached after the first call, as when the
+/// editor re-synthesizes on every keystroke); and one arm re-solved for a target moved 5 mm,
+/// warm-started from the resolved arm (what the performer does per frame).
+fn bench_place(c: &mut Criterion) {
+    use signloom::avatar::default_avatar;
+    use signloom::notation::names::from_names;
+    use signloom::notation::parse;
+    use signloom::phonology::lower_parsed;
+    use signloom::synth::place::Placer;
+    let avatar = default_avatar();
+    let manual = |names: &str| {
+        let parsed = parse(&from_names(names).text);
+        lower_parsed("bench", &parsed)
+            .0
+            .manual
+            .expect("a manual part")
+    };
+    let nose = manual("hamfinger2,hamextfingeril,hampalmdr,hamnose,hamtouch");
+    let on_hand = manual("hamfinger2,hamextfingerd,hampalmd,hampalm,hamtouch");
+    let mut placer = Placer::new(&avatar, Side::Right).expect("rig");
+    c.bench_function("place: resolve touch-nose posture", |b| {
+        b.iter(|| black_box(placer.resolve(&avatar, None, &nose.posture, &nose.flags)))
+    });
+    c.bench_function("place: resolve two-handed posture on the other hand", |b| {
+        b.iter(|| black_box(placer.resolve(&avatar, None, &on_hand.posture, &on_hand.flags)))
+    });
+    let resolved = placer.resolve(&avatar, None, &nose.posture, &nose.flags);
+    let state = &resolved.dominant;
+    c.bench_function("place: solve_arm_at, warm, target moved 5 mm", |b| {
+        let target = state.target + Vec3::new(0.005, 0.0, 0.0);
+        b.iter(|| black_box(placer.solve_arm_at(state, black_box(target), Some(&state.arm))))
+    });
+}
+
+criterion_group!(benches, bench, bench_place);
 criterion_main!(benches);

@@ -236,3 +236,39 @@ fn a_location_on_the_other_hand_brings_the_fingertip_to_its_posed_palm() {
         }
     }
 }
+
+#[test]
+fn moving_the_target_step_by_step_moves_the_arm_continuously() {
+    for avatar in avatars() {
+        for names in [
+            "hamflathand,hamextfingerol,hampalml,hamneutralspace",
+            TOUCH_NOSE,
+            "hamfinger2,hamextfingeru,hampalml,hamchest",
+        ] {
+            let (placer, resolved) = resolve(&avatar, Side::Right, &sign(names));
+            let state = &resolved.dominant;
+            let mut previous = state.arm;
+            // 20 cm across the body in 5 mm steps, as a straight movement sampled per frame.
+            for step in 1..=40 {
+                let target = state.target + Vec3::new(0.005 * step as f32, 0.0, 0.0);
+                let arm = placer.solve_arm_at(state, target, Some(&previous));
+                let point = arm.wrist + arm.hand_rotation * state.hand_point;
+                assert!(
+                    point.distance(target) < 1e-3,
+                    "{} {names} step {step}: {:.1} mm off",
+                    avatar.name,
+                    point.distance(target) * 1e3
+                );
+                let swivel_jump = (arm.swivel - previous.swivel).abs().to_degrees();
+                let elbow_jump = arm.elbow.distance(previous.elbow);
+                assert!(
+                    swivel_jump < 5.0 && elbow_jump < 0.02,
+                    "{} {names} step {step}: swivel jumps {swivel_jump:.1}°, elbow {:.0} mm",
+                    avatar.name,
+                    elbow_jump * 1e3
+                );
+                previous = arm;
+            }
+        }
+    }
+}

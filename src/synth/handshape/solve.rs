@@ -20,8 +20,13 @@ const CONTACT_TOLERANCE: f32 = 5e-5;
 /// A thumb resting across the fingers is placed to 1 mm: it is not a contact the notation
 /// names, and the target point is itself an estimate (`THUMB_ACROSS_CLEARANCE`).
 const ACROSS_TOLERANCE: f32 = 1e-3;
-/// Iteration cap of the contact solver; it converges in < 20 on human hand proportions.
+/// Iteration cap of the contact solver; it converges (or stalls at the thumb's range, see
+/// [`STALL_ROUNDS`]) in < 20 on human hand proportions.
 const CONTACT_ITERATIONS: usize = 100;
+/// A step that brings the thumb tip less than this much closer (m, 1 µm) gains nothing…
+const STALL_GAIN: f32 = 1e-6;
+/// …and after this many such steps in a row the thumb is as close as its ranges allow.
+const STALL_ROUNDS: usize = 3;
 /// Damping of the least-squares step (m): keeps steps small near singular thumb poses.
 const CONTACT_DAMPING: f32 = 1e-3;
 /// Pull toward the preferred thumb pose in the redundant directions, per iteration.
@@ -336,8 +341,9 @@ impl ContactProblem<'_> {
         let pref = [p[0], p[1], p[2], p[3], 1.0];
         let mut x = pref;
         let mut r = self.residual(&x);
+        let mut stalled = 0;
         for _ in 0..CONTACT_ITERATIONS {
-            if r.length() < self.tolerance {
+            if r.length() < self.tolerance || stalled >= STALL_ROUNDS {
                 break;
             }
             let mut jac = [Vec3::ZERO; 5];
@@ -366,7 +372,15 @@ impl ContactProblem<'_> {
                 x[k] += step[k] + PREFERENCE_GAIN * (pull[k] - jac[k].dot(yp));
             }
             Self::clamp(&mut x);
-            r = self.residual(&x);
+            let next = self.residual(&x);
+            // A target outside the thumb's range (the thumb across a small fist) is met as
+            // closely as the joints allow; once a step gains almost nothing, that is it.
+            stalled = if r.length() - next.length() < STALL_GAIN {
+                stalled + 1
+            } else {
+                0
+            };
+            r = next;
         }
         (
             ThumbAngles::from_array([x[0], x[1], x[2], x[3]]),

@@ -8,7 +8,7 @@ use super::hand_point::{PointRequest, place_hand_point_from, wrist_friendly_offs
 use super::orient::{self, OrientationDefaults};
 use super::parts::HandPart;
 use super::posture::write_arm;
-use super::shapes::{ShapeCache, ShapeRequest};
+use super::shapes::{ShapeCache, ShapeRequest, unperformed};
 use super::state::{HandState, PlaceWarning, ResolvedPosture};
 use crate::avatar::{Avatar, Pose};
 use crate::phonology::{HandConfig, Handshape, Posture, SignFlags};
@@ -137,6 +137,14 @@ impl Placer {
         warnings: &mut Vec<PlaceWarning>,
     ) -> (HandPose, HandFrames, Quat) {
         let limb = self.limb(side).clone();
+        let skipped = unperformed(config);
+        if !skipped.is_empty() {
+            warnings.push(PlaceWarning::hand(
+                WarningKind::Unsupported,
+                side,
+                format!("the handshape is posed without `{}`", skipped.join("`, `")),
+            ));
+        }
         let pose = if config.handshape == Some(Handshape::Nondominant) {
             match copy {
                 Some(pose) => *pose,

@@ -2,7 +2,9 @@
 //! keystroke, and a shape already seen costs one lookup instead of a thumb solve. A
 //! "between" shape (`second_handshape`) is the two shapes' joint angles half-way.
 
-use crate::phonology::{HandConfig, Handshape};
+use std::collections::HashMap;
+
+use crate::phonology::{BendCode, CeeOpening, HandConfig, Handshape, ThumbCode};
 use crate::synth::handshape::{
     FingerAngles, HandGeometry, HandPose, HandshapeError, HandshapeSpec, ThumbAngles,
     solve_handshape,
@@ -50,15 +52,62 @@ impl ShapeRequest {
     }
 }
 
+/// A handshape spec as a hash key (the splay compared by its bits).
+#[derive(Clone, Debug, PartialEq, Eq, Hash)]
+struct SpecKey {
+    base: Handshape,
+    thumb: Option<ThumbCode>,
+    bend: Option<BendCode>,
+    digit_bends: [Option<BendCode>; 5],
+    selected: Option<[bool; 4]>,
+    splay: Option<u32>,
+    cee_opening: Option<CeeOpening>,
+}
+
+impl SpecKey {
+    fn of(spec: &HandshapeSpec) -> SpecKey {
+        SpecKey {
+            base: spec.base,
+            thumb: spec.thumb,
+            bend: spec.bend,
+            digit_bends: spec.digit_bends,
+            selected: spec.selected,
+            splay: spec.splay.map(f32::to_bits),
+            cee_opening: spec.cee_opening,
+        }
+    }
+}
+
+type ShapeKey = (Side, SpecKey, Option<SpecKey>);
+
+/// The `handconfig` attributes the handshape solver does not perform yet, by their SiGML
+/// names: reported, never dropped silently.
+pub fn unperformed(config: &HandConfig) -> Vec<&'static str> {
+    let mut out = Vec::new();
+    let mut check = |present: bool, name: &'static str| {
+        if present {
+            out.push(name);
+        }
+    };
+    check(config.exempted_digits.is_some(), "exempteddigits");
+    check(config.contact_pair.is_some(), "contactpair");
+    check(config.second_contact_pair.is_some(), "second_contactpair");
+    check(config.thumb_between.is_some(), "thumbbetween");
+    check(config.thumb_enclosed, "thumbenclosed");
+    check(config.thumb_contact.is_some(), "thumbcontact");
+    check(config.opposed_finger.is_some(), "opposedfinger");
+    out
+}
+
 /// Solved shapes by hand and request.
 #[derive(Clone, Debug, Default)]
 pub struct ShapeCache {
-    entries: Vec<(Side, ShapeRequest, HandPose)>,
+    entries: HashMap<ShapeKey, HandPose>,
 }
 
-/// Most entries kept: a lexicon session touches a few dozen shapes; past this the oldest
-/// go (a linear scan of 256 small entries is still far cheaper than one thumb solve).
-const CACHE_CAPACITY: usize = 256;
+/// Most entries kept: the NGT lexicon's 2,203 signs use 416 distinct (hand, shape)
+/// requests; past this many the cache starts afresh rather than grow without bound.
+const CACHE_CAPACITY: usize = 4096;
 
 impl ShapeCache {
     /// The pose for `request` on `side`'s hand, solved once.
@@ -68,11 +117,12 @@ impl ShapeCache {
         request: &ShapeRequest,
         geometry: &HandGeometry,
     ) -> Result<HandPose, HandshapeError> {
-        if let Some((_, _, pose)) = self
-            .entries
-            .iter()
-            .find(|(s, r, _)| *s == side && r == request)
-        {
+        let key = (
+            side,
+            SpecKey::of(&request.first),
+            request.second.as_ref().map(SpecKey::of),
+        );
+        if let Some(pose) = self.entries.get(&key) {
             return Ok(*pose);
         }
         let first = solve_handshape(&request.first, geometry)?;
@@ -80,10 +130,10 @@ impl ShapeCache {
             None => first,
             Some(second) => halfway(&first, &solve_handshape(second, geometry)?),
         };
-        if self.entries.len() == CACHE_CAPACITY {
-            self.entries.remove(0);
+        if self.entries.len() >= CACHE_CAPACITY {
+            self.entries.clear();
         }
-        self.entries.push((side, request.clone(), pose));
+        self.entries.insert(key, pose);
         Ok(pose)
     }
 
