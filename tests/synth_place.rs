@@ -272,3 +272,125 @@ fn moving_the_target_step_by_step_moves_the_arm_continuously() {
         }
     }
 }
+
+#[test]
+fn a_constellation_brings_the_named_parts_of_both_hands_together_in_front_of_the_chest() {
+    for avatar in avatars() {
+        let names = "hamsymmlr,hamflathand,hamextfingero,hampalml,hamparbegin,hampalm,hamplus,hampalm,hamparend,hamtouch";
+        let (placer, resolved) = resolve(&avatar, Side::Right, &sign(names));
+        let other = resolved.nondominant.as_ref().expect("two hands");
+        assert!(
+            resolved.dominant.label.contains("palm"),
+            "{}",
+            resolved.dominant.label
+        );
+        assert!(other.label.contains("palm"), "{}", other.label);
+        let w = world(&avatar, &placer, &resolved);
+        let (right, left) = (
+            part_position(&w, &resolved.dominant),
+            part_position(&w, other),
+        );
+        assert!(
+            right.distance(left) < 1e-3,
+            "{}: palms {:.1} mm apart ({:?})",
+            avatar.name,
+            right.distance(left) * 1e3,
+            resolved.warnings
+        );
+        let chest = avatar
+            .neutral_space
+            .point(
+                signloom::avatar::BodyLocation::Chest,
+                signloom::avatar::Lateral::Centre,
+                signloom::avatar::Distance::Neutral,
+            )
+            .unwrap()
+            .position;
+        assert!(
+            right.distance(chest) < 0.01,
+            "{}: meeting at {right}",
+            avatar.name
+        );
+    }
+}
+
+#[test]
+fn a_split_location_places_each_hand_at_its_own_site() {
+    for avatar in avatars() {
+        let names = "hamparbegin,hamfinger2,hamextfingerul,hampalml,hamplus,hamflathand,hamextfingerur,hampalmr,hamparend,hamparbegin,hamchin,hamtouch,hamplus,hamchest,hamtouch,hamparend";
+        let (placer, resolved) = resolve(&avatar, Side::Right, &sign(names));
+        let other = resolved.nondominant.as_ref().expect("two hands");
+        let w = world(&avatar, &placer, &resolved);
+        for (state, site) in [(&resolved.dominant, "chin"), (other, "chest")] {
+            assert!(state.label.starts_with(site), "{}", state.label);
+            let goal = avatar.site(site).unwrap().rest_position(&avatar.skeleton);
+            let d = part_position(&w, state).distance(goal);
+            assert!(
+                d < 1e-3,
+                "{} {site}: {:.1} mm ({:?})",
+                avatar.name,
+                d * 1e3,
+                resolved.warnings
+            );
+        }
+    }
+}
+
+#[test]
+fn hold_over_keeps_the_other_hand_and_a_target_without_location_keeps_the_place() {
+    let avatar = &avatars()[0];
+    let mut placer = Placer::new(avatar, Side::Right).unwrap();
+    let two = sign("hamsymmlr,hamflathand,hamextfingero,hampalml,hamchest");
+    let manual = two.manual.as_ref().unwrap();
+    let first = placer.resolve(avatar, None, &manual.posture, &manual.flags);
+    let held = sign("hamnomotion,hamfinger2,hamextfingeril,hampalmdr,hamnose,hamtouch");
+    let manual = held.manual.as_ref().unwrap();
+    assert!(manual.flags.holdover);
+    let second = placer.resolve(avatar, Some(&first), &manual.posture, &manual.flags);
+    assert_eq!(
+        second.nondominant, first.nondominant,
+        "the other hand is held over"
+    );
+    assert!(second.dominant.label.starts_with("nose"));
+    // A posture that changes only the handshape keeps the hand part where it was.
+    let mut reshaped = manual.posture.clone();
+    reshaped.location = None;
+    let third = placer.resolve(
+        avatar,
+        Some(&second),
+        &reshaped,
+        &signloom::phonology::SignFlags::default(),
+    );
+    assert!(third.dominant.target.distance(second.dominant.target) < 1e-6);
+}
+
+#[test]
+fn a_tagged_location_is_found_again_by_its_name() {
+    use signloom::phonology::{BodyArmLocation, BodySite, Contact, Location};
+    let avatar = &avatars()[0];
+    let mut placer = Placer::new(avatar, Side::Right).unwrap();
+    let spec = sign(TOUCH_NOSE);
+    let manual = spec.manual.as_ref().unwrap();
+    let mut tagged = manual.posture.clone();
+    tagged.location = Some(Location::BodyArm(BodyArmLocation {
+        site: Some(BodySite::Chin),
+        contact: Some(Contact::Touch),
+        define_name: Some("1".to_string()),
+        ..BodyArmLocation::default()
+    }));
+    let defined = placer.resolve(avatar, None, &tagged, &manual.flags);
+    let mut used = manual.posture.clone();
+    used.location = Some(Location::UseName("1".to_string()));
+    let again = placer.resolve(avatar, None, &used, &manual.flags);
+    assert!(again.dominant.target.distance(defined.dominant.target) < 1e-6);
+    used.location = Some(Location::UseName("2".to_string()));
+    let unknown = placer.resolve(avatar, None, &used, &manual.flags);
+    assert!(
+        unknown
+            .warnings
+            .iter()
+            .any(|w| w.message.contains("never tagged")),
+        "{:?}",
+        unknown.warnings
+    );
+}

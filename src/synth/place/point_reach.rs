@@ -85,7 +85,21 @@ pub fn reach_point(
         upper_arm: l1,
         forearm: q.length(),
     };
-    let circle = ElbowCircle::new(shoulder, effective, point, rig.side, &rig.body);
+    // The circle's frame (ψ = 0 lowest, +ψ outward) from the kernel; its size from this
+    // geometry, since the kernel's own would clamp to the real elbow's flexion limit, which
+    // the longer, bent "bone" does not have (the flexion is already within limits).
+    let frame = ElbowCircle::new(shoulder, effective, point, rig.side, &rig.body);
+    let cos_alpha = ((l1 * l1 + reach * reach - effective.forearm * effective.forearm)
+        / (2.0 * l1 * reach.max(1e-6)))
+    .clamp(-1.0, 1.0);
+    let circle = ElbowCircle {
+        centre: shoulder + axis * (l1 * cos_alpha),
+        radius: l1 * (1.0 - cos_alpha * cos_alpha).max(0.0).sqrt(),
+        wrist: point,
+        elbow_flexion: theta + rig.rest.elbow_flexion,
+        shortfall: 0.0,
+        ..frame
+    };
     let rest = RestArm {
         upper_arm_axis: u0,
         hinge_axis: u0.cross(q).normalize_or(hinge),

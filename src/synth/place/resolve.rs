@@ -241,11 +241,17 @@ fn plans(
         }
         Location::Split(pair) => {
             let (a_location, b_location) = *pair;
+            // Each hand has its own location: neither shares a midline site with the other.
             let split_b_reading = Reading {
                 mirror_lr: cx.left_dominant,
+                both_hands: false,
                 ..b_reading
             };
-            let a = single_plan(placer, cx, a_location, a_reading, a_side, true);
+            let split_a_reading = Reading {
+                both_hands: false,
+                ..a_reading
+            };
+            let a = single_plan(placer, cx, a_location, split_a_reading, a_side, true);
             let b = match b_location {
                 Some(location) => single_plan(placer, cx, location, split_b_reading, b_side, false),
                 None => previous_b.map(Plan::Same).unwrap_or(Plan::Base(None)),
