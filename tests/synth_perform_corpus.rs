@@ -160,3 +160,67 @@ fn a_whole_corpus_phrase_is_deterministic_for_a_seed() {
     assert_eq!(a.targets, b.targets);
     assert_eq!(a.signs.len(), 12);
 }
+
+/// Largest jump of an elbow between two frames beyond what its wrist moved (m), over the
+/// animation: the swivel stays continuous when the elbow only moves with the wrist.
+fn worst_elbow_jump(avatar: &Avatar, animation: &Animation) -> f32 {
+    let joints: Vec<_> = ["r_elbow", "r_radiocarpal", "l_elbow", "l_radiocarpal"]
+        .iter()
+        .map(|n| avatar.skeleton.joint(n).unwrap())
+        .collect();
+    let positions: Vec<Vec<glam::Vec3>> = animation
+        .frames()
+        .iter()
+        .map(|pose| {
+            let world = avatar.skeleton.forward_kinematics(pose);
+            joints.iter().map(|j| world.positions[j.0]).collect()
+        })
+        .collect();
+    positions
+        .windows(2)
+        .flat_map(|w| {
+            [(0, 1), (2, 3)].map(|(elbow, wrist)| {
+                w[1][elbow].distance(w[0][elbow]) - w[1][wrist].distance(w[0][wrist])
+            })
+        })
+        .fold(0.0, f32::max)
+}
+
+#[test]
+fn elbows_move_continuously_through_real_signs() {
+    let signs: Vec<SignInput> = hearai_signs().into_iter().step_by(4).collect();
+    let avatar = &avatars()[0];
+    let mut performer = Performer::new(avatar).unwrap();
+    let options = PerformOptions {
+        fps: 60.0,
+        ambient: false,
+        ..PerformOptions::default()
+    };
+    let mut jumps: Vec<(f32, usize)> = signs
+        .iter()
+        .enumerate()
+        .map(|(i, sign)| {
+            let animation = performer.perform(std::slice::from_ref(sign), &options);
+            (worst_elbow_jump(avatar, &animation), i)
+        })
+        .collect();
+    jumps.sort_by(|a, b| b.0.total_cmp(&a.0));
+    eprintln!(
+        "worst elbow jumps beyond the wrist's (mm, sign): {:?}",
+        &jumps[..5.min(jumps.len())]
+    );
+    assert!(
+        jumps[0].0 < 0.05,
+        "an elbow jumps {:.0} mm in one frame",
+        jumps[0].0 * 1e3
+    );
+    let bad = jumps.iter().filter(|(j, _)| *j > 0.02).count();
+    // Branch changes of the placement become cross-fades that must end before the next target
+    // moment, so some are quick (≈ 3 cm per frame at 60 fps); none may throw the elbow.
+    assert!(
+        bad * 4 <= jumps.len(),
+        "{bad} of {} signs jerk an elbow by more than 2 cm in one frame: {:?}",
+        jumps.len(),
+        &jumps[..5.min(jumps.len())]
+    );
+}

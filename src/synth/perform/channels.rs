@@ -60,6 +60,7 @@ pub struct HandChannels {
     wrist: VectorState,
     rotation: RotationChannel,
     shape: [ScalarState; SHAPE_ANGLES],
+    swivel_offset: ScalarState,
 }
 
 impl HandChannels {
@@ -69,6 +70,7 @@ impl HandChannels {
             wrist: VectorState::at_rest(reference.wrist),
             rotation: RotationChannel::at_rest(reference.rotation),
             shape: reference.shape.0.map(ScalarState::at_rest),
+            swivel_offset: ScalarState::at_rest(reference.swivel_offset),
         }
     }
 
@@ -84,6 +86,8 @@ impl HandChannels {
         for (state, target) in self.shape.iter_mut().zip(reference.shape.0) {
             state.step(target, &dynamics.shape);
         }
+        self.swivel_offset
+            .step(reference.swivel_offset, &dynamics.position);
     }
 
     /// The current wrist position, rotation and handshape, with `reference`'s hand part.
@@ -93,6 +97,7 @@ impl HandChannels {
             rotation: self.rotation.orientation(),
             shape: ShapeVector(self.shape.map(|s| s.position)),
             part: reference.part,
+            swivel_offset: self.swivel_offset.position,
         }
     }
 }

@@ -67,5 +67,6 @@ pub fn fed_reference(timeline: &HandTimeline, t: f32, lead: f32, omega: f32) -> 
         rotation: (Quat::from_scaled_axis(turn) * centre.rotation).normalize(),
         shape: ShapeVector(shape.0),
         part: centre.part,
+        swivel_offset: centre.swivel_offset,
     }
 }

@@ -87,6 +87,9 @@ pub struct HandGoal {
     pub rotation: Option<Quat>,
     /// The handshape; `None` = unchanged.
     pub shape: Option<ShapeVector>,
+    /// The elbow's swivel offset from the seed's rules that lets the wrist turn the hand as
+    /// wanted here (radians); `None` = unchanged.
+    pub swivel_offset: Option<f32>,
 }
 
 /// A problem met while resolving a posture, to be reported as a synthesis warning.

@@ -12,6 +12,7 @@
 
 pub mod ambient;
 pub mod channels;
+pub mod continuity;
 pub mod course;
 pub mod feedforward;
 pub mod goal;

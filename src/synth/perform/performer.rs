@@ -7,6 +7,7 @@ use glam::{Quat, Vec3};
 
 use super::ambient::Ambient;
 use super::channels::{ChannelDynamics, HandChannels};
+use super::continuity::ArmContinuity;
 use super::feedforward::fed_reference;
 use super::goal::PostureSource;
 use super::hand_point::HandChain;
@@ -21,7 +22,7 @@ use crate::synth::Side;
 use crate::synth::animation::{Animation, SynthWarning, TargetMark, WarningKind};
 use crate::synth::arm::{ArmEnvironment, ArmPose, ArmRig};
 use crate::synth::place::Placer;
-use crate::synth::place::posture::place_hand_point_from;
+use crate::synth::place::hand_point::PointRequest;
 use crate::synth::rig::{RigError, arm_environment, arm_rig};
 
 /// Elbow flexion of the rest pose (radians, 25°): arms hanging with the forearms a little
@@ -85,6 +86,7 @@ impl Performer {
                 rotation: bend,
                 shape: ShapeVector::relaxed(),
                 part: super::goal::PinnedPart::at(chain.wrist_part()),
+                swivel_offset: 0.0,
             };
             Ok(PerformerHand {
                 side,
@@ -194,6 +196,18 @@ impl Performer {
         let mut warnings = Vec::new();
         let mut pose = Pose::rest(&self.avatar.skeleton);
         let mut last: [Option<(ArmPose, HandRef)>; 2] = [None, None];
+        let mut continuity = [ArmContinuity::default(), ArmContinuity::default()];
+        // Each hand's target moments in time order: cross-fades end before them.
+        let target_times: [Vec<f32>; 2] = [Side::Left, Side::Right].map(|side| {
+            let mut times: Vec<f32> = score
+                .marks
+                .iter()
+                .filter(|m| m.side == side)
+                .map(|m| m.time)
+                .collect();
+            times.sort_by(f32::total_cmp);
+            times
+        });
         // How far each hand's wrist moved into this frame (m): a hand passing a target
         // quickly can only be sampled within half of that of it.
         let mut travel = [0.0f32; 2];
@@ -210,6 +224,7 @@ impl Performer {
                 let now = channels[k].current(&reference);
                 if let Some((_, before)) = &last[k]
                     && unchanged(before, &now)
+                    && !continuity[k].fading()
                 {
                     // A hand at rest or holding still: last frame's arm is this frame's.
                     travel[k] = 0.0;
@@ -217,13 +232,20 @@ impl Performer {
                 }
                 let offset = hand.chain.pinned(&now.part, &now.shape);
                 let pinned = now.wrist + now.rotation * offset;
-                let arm = place_hand_point_from(
+                let request = PointRequest {
+                    hand_point: offset,
+                    target: pinned,
+                    hand_rotation: now.rotation,
+                    swivel_offset: now.swivel_offset,
+                };
+                let next = target_times[k].partition_point(|&m| m <= t);
+                let until_target = target_times[k].get(next).map_or(f32::INFINITY, |m| m - t);
+                let arm = continuity[k].solve(
                     &hand.rig,
                     &self.environment,
-                    offset,
-                    pinned,
-                    now.rotation,
-                    last[k].as_ref().map(|(arm, _)| arm.hand_rotation),
+                    &request,
+                    1.0 / fps,
+                    until_target,
                 );
                 hand.joints.write(&arm, &now.shape.to_pose(), &mut pose);
                 travel[k] = last[k]
@@ -271,6 +293,7 @@ const STILL: f32 = 1e-6;
 /// Whether a hand's state is the same as last frame's.
 fn unchanged(before: &HandRef, now: &HandRef) -> bool {
     before.part == now.part
+        && (before.swivel_offset - now.swivel_offset).abs() < STILL
         && before.wrist.distance(now.wrist) < STILL
         && (before.rotation.abs_diff_eq(now.rotation, STILL)
             || before.rotation.abs_diff_eq(-now.rotation, STILL))

@@ -35,6 +35,7 @@ fn goal(state: &HandState, place: bool) -> HandGoal {
         }),
         rotation: Some(state.rotation),
         shape: Some(ShapeVector::from_pose(&state.hand)),
+        swivel_offset: Some(state.swivel_offset),
     }
 }
 

@@ -67,7 +67,8 @@ mod tests {
     use super::*;
     use crate::avatar::default_avatar;
     use crate::synth::perform::shape::ShapeVector;
-    use crate::synth::place::posture::{place_hand_point, write_arm};
+    use crate::synth::place::hand_point::place_hand_point;
+    use crate::synth::place::posture::write_arm;
     use crate::synth::rig::{arm_environment, arm_rig};
     use glam::Vec3;
 

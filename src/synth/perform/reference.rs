@@ -18,6 +18,9 @@ pub struct HandRef {
     pub shape: ShapeVector,
     /// The notated hand part, kept on the path.
     pub part: PinnedPart,
+    /// How far the elbow is swivelled from the seed's rules so the wrist can turn the hand
+    /// (radians; the placer's per-posture choice, moved smoothly between postures).
+    pub swivel_offset: f32,
 }
 
 impl HandRef {
@@ -29,6 +32,7 @@ impl HandRef {
             rotation: self.rotation.slerp(other.rotation, s).normalize(),
             shape: self.shape.lerp(&other.shape, shape_s),
             part: self.part.toward(other.part.current(), s),
+            swivel_offset: self.swivel_offset + (other.swivel_offset - self.swivel_offset) * s,
         }
     }
 
@@ -40,5 +44,6 @@ impl HandRef {
             && self.part.from.offset.is_finite()
             && self.part.to.offset.is_finite()
             && self.part.weight.is_finite()
+            && self.swivel_offset.is_finite()
     }
 }

@@ -199,6 +199,10 @@ impl Resolver<'_> {
             rotation,
             shape,
             part: PinnedPart::at(part),
+            swivel_offset: goal
+                .swivel_offset
+                .filter(|o| o.is_finite())
+                .unwrap_or(inner.end.swivel_offset),
         };
         Node {
             duration: inner.duration,
@@ -401,6 +405,7 @@ impl Node {
                 let shape_s = Course::MinJerk.progress(u / HANDSHAPE_LEAD);
                 out.wrist += *correction * s;
                 out.part = out.part.toward(self.end.part.to, s);
+                out.swivel_offset += (self.end.swivel_offset - inner.end.swivel_offset) * s;
                 out.rotation =
                     (Quat::IDENTITY.slerp(*rotation_change, s) * out.rotation).normalize();
                 out.shape = out
