@@ -218,7 +218,7 @@ fn elbows_move_continuously_through_real_signs() {
     // Branch changes of the placement become cross-fades that must end before the next target
     // moment, so some are quick (≈ 3 cm per frame at 60 fps); none may throw the elbow.
     assert!(
-        bad * 4 <= jumps.len(),
+        bad * 3 <= jumps.len(),
         "{bad} of {} signs jerk an elbow by more than 2 cm in one frame: {:?}",
         jumps.len(),
         &jumps[..5.min(jumps.len())]

@@ -55,7 +55,7 @@ impl ArmContinuity {
         let miss = |arm: &ArmPose| {
             (arm.wrist + arm.hand_rotation * request.hand_point).distance(request.target)
         };
-        let mut fresh = place_hand_point_from(rig, environment, request, self.fresh.as_ref());
+        let mut fresh = place_hand_point_from(rig, environment, request, None);
         if self.fresh.is_some() && miss(&fresh) > COLD_RETRY {
             // The warm start can settle on held wrist angles that no longer place the point;
             // a cold solve may.
