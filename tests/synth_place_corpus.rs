@@ -76,6 +76,8 @@ fn run(name: &str, signs: &[SignSpec], avatars: &[Avatar]) -> usize {
     let mut counts: BTreeMap<(&str, &'static str), usize> = BTreeMap::new();
     let mut signs_with: BTreeMap<(&str, &'static str), usize> = BTreeMap::new();
     let mut resolved_count = 0;
+    // Orientation miss of every placed hand, in degrees: ≤ 1, ≤ 10, ≤ 22.5, ≤ 45, more.
+    let mut misses = [0usize; 5];
     for avatar in avatars {
         let mut placer = Placer::new(avatar, Side::Right).expect("rig");
         for sign in signs {
@@ -94,6 +96,28 @@ fn run(name: &str, signs: &[SignSpec], avatars: &[Avatar]) -> usize {
                 avatar.name
             );
             resolved_count += 1;
+            for hand in resolved.hands() {
+                let miss = hand
+                    .arm
+                    .hand_rotation
+                    .angle_between(hand.rotation)
+                    .to_degrees();
+                let bucket = [1.0, 10.0, 22.5, 45.0]
+                    .iter()
+                    .position(|limit| miss <= *limit)
+                    .unwrap_or(4);
+                misses[bucket] += 1;
+                if bucket == 4 && std::env::var("SHOW_BIG").is_ok() {
+                    eprintln!(
+                        "BIG {:?} {:?} {:?} {:?} {}",
+                        hand.side,
+                        hand.config.ext_finger_dir.map(|d| d.as_sigml()),
+                        hand.config.palm_dir.map(|d| d.as_sigml()),
+                        hand.config.handshape,
+                        hand.label
+                    );
+                }
+            }
             let mut kinds: Vec<&'static str> =
                 resolved.warnings.iter().map(|w| w.kind.as_str()).collect();
             for kind in &kinds {
@@ -119,6 +143,10 @@ fn run(name: &str, signs: &[SignSpec], avatars: &[Avatar]) -> usize {
         );
     }
     eprintln!("{name}: {} postures resolved", resolved_count);
+    eprintln!(
+        "{name}: hand orientation miss ≤1° {} | ≤10° {} | ≤22.5° {} | ≤45° {} | >45° {}",
+        misses[0], misses[1], misses[2], misses[3], misses[4]
+    );
     eprintln!("| corpus | avatar | warning kind | warnings | signs with it |");
     eprintln!("|---|---|---|---|---|");
     for ((avatar, kind), n) in &counts {

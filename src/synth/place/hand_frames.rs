@@ -86,6 +86,11 @@ pub struct HandFrames {
 }
 
 impl HandFrames {
+    /// The wrist (radiocarpal) joint.
+    pub fn wrist_joint(&self) -> JointId {
+        self.joints.wrist
+    }
+
     /// The wrist's rest centre (m, world).
     pub fn wrist_centre(&self) -> Vec3 {
         self.joints.wrist_centre

@@ -7,9 +7,9 @@
 //! nose, the palm of a flat hand laid on the chest). signloom makes that rule geometric: of
 //! the hand's candidate parts — the tips, pads and nails of the digits that stand free of the
 //! palm, the middle knuckles of the closed fingers, the palm, the back and the two edges of
-//! the hand — it takes the one that lies furthest toward the site when the hand is shaped
-//! and turned as notated (the first to touch the site as the hand approaches along the
-//! site's normal). Parts within [`TIE_DISTANCE`] of the front-most are one contact face, and
+//! the hand, the back and pulse side of the wrist — it takes the one that lies furthest
+//! toward the site when the hand is shaped and turned as notated (the first to touch the
+//! site as the hand approaches along the site's normal). Parts within [`TIE_DISTANCE`] of the front-most are one contact face, and
 //! among them a fingertip wins over a pad, a pad over the palm, and so on
 //! ([`CandidateKind`]). In neutral space, where nothing is touched, the reference point is
 //! the centre of the palm (the hand is "at" a grid point).
@@ -55,28 +55,34 @@ enum CandidateKind {
     Knuckle,
     Edge,
     Back,
+    Wrist,
 }
 
 /// The part called `site` on `side`'s hand, posed as `frames` say.
 fn site_part(avatar: &Avatar, frames: &HandFrames, name: &str) -> Option<HandPart> {
     let site = avatar.site(name)?;
-    let (point, normal) = match frames.frame(site.parent) {
-        Some((position, rotation)) => (position + rotation * site.offset, rotation * site.normal),
-        // Sites carried by the forearm (wrist back and pulse) sit at the wrist; their offset
-        // from it is taken as fixed in the hand (off by at most the wrist's flexion times the
-        // ≈ 3 cm between the site and the wrist centre).
-        None => (
-            site.rest_position(&avatar.skeleton) - frames.wrist_centre(),
-            site.normal,
-        ),
-    };
-    Some(HandPart {
-        joint: site.parent,
-        offset: site.offset,
-        point,
-        normal,
-        name: short_name(name).to_string(),
-    })
+    match frames.frame(site.parent) {
+        Some((position, rotation)) => Some(HandPart {
+            joint: site.parent,
+            offset: site.offset,
+            point: position + rotation * site.offset,
+            normal: rotation * site.normal,
+            name: short_name(name).to_string(),
+        }),
+        // Sites carried by the forearm (wrist back and pulse) are taken at their rest place
+        // on the hand's side of the wrist, fixed in the hand: the heel of the hand, which is
+        // what meets a site when the wrist is bent (and what the metrics then measure).
+        None => {
+            let point = site.rest_position(&avatar.skeleton) - frames.wrist_centre();
+            Some(HandPart {
+                joint: frames.wrist_joint(),
+                offset: point,
+                point,
+                normal: site.normal,
+                name: short_name(name).to_string(),
+            })
+        }
+    }
 }
 
 fn short_name(name: &str) -> &str {
@@ -194,6 +200,9 @@ pub fn default_part(
     candidates.push((CandidateKind::Back, format!("{p}handback")));
     candidates.push((CandidateKind::Edge, format!("{p}thumbside")));
     candidates.push((CandidateKind::Edge, format!("{p}pinkyside")));
+    // The heel of the hand: what meets a site behind a hand whose fingers point away from it.
+    candidates.push((CandidateKind::Wrist, format!("{p}wristback")));
+    candidates.push((CandidateKind::Wrist, format!("{p}wristpulse")));
     let scored: Vec<(CandidateKind, HandPart, f32)> = candidates
         .into_iter()
         .filter_map(|(kind, name)| {

@@ -13,7 +13,7 @@ use super::state::{HandState, PlaceWarning, ResolvedPosture};
 use crate::avatar::{Avatar, Pose};
 use crate::phonology::{HandConfig, Handshape, Posture, SignFlags};
 use crate::synth::WarningKind;
-use crate::synth::arm::solve::{ORIENTATION_TOLERANCE, REACH_TOLERANCE};
+use crate::synth::arm::solve::REACH_TOLERANCE;
 use crate::synth::arm::{ArmEnvironment, ArmPose, ArmRig};
 use crate::synth::handshape::{HandGeometry, HandPose};
 use crate::synth::orientation::HandFrame;
@@ -298,6 +298,12 @@ impl Placer {
     }
 }
 
+/// A hand turned further than this from the notated rotation is reported (radians): 22.5°,
+/// half of HamNoSys's 45° orientation step (`avatars-animation.md` §5 item 6), where the hand
+/// starts to read as the neighbouring notated value. Smaller misses stay measurable on the
+/// [`HandState`] (`arm.hand_rotation` against `rotation`) and in the metrics.
+pub const ORIENTATION_REPORT: f32 = 22.5_f32.to_radians();
+
 /// Warnings for a hand that did not get where or how it should.
 fn report_misses(state: &HandState, contact: bool, warnings: &mut Vec<PlaceWarning>) {
     let miss = state.reached_point().distance(state.target);
@@ -319,7 +325,7 @@ fn report_misses(state: &HandState, contact: bool, warnings: &mut Vec<PlaceWarni
         ));
     }
     let turn = state.arm.hand_rotation.angle_between(state.rotation);
-    if turn > ORIENTATION_TOLERANCE {
+    if turn > ORIENTATION_REPORT {
         warnings.push(PlaceWarning::hand(
             WarningKind::OrientationMissed,
             state.side,

@@ -89,6 +89,8 @@ struct Context<'a> {
     avatar: &'a Avatar,
     left_dominant: bool,
     warnings: Vec<PlaceWarning>,
+    /// The dominant-role hand and its configuration, for placing a base for it.
+    partner: Option<(Side, HandConfig)>,
 }
 
 pub(super) fn resolve(
@@ -102,6 +104,7 @@ pub(super) fn resolve(
         avatar,
         left_dominant: placer.left_dominant(),
         warnings: Vec::new(),
+        partner: None,
     };
     let a_side = if flags.nondominant {
         placer.dominant_side().opposite()
@@ -110,6 +113,7 @@ pub(super) fn resolve(
     };
     let b_side = a_side.opposite();
     let a_config = config::dominant_config(posture, cx.left_dominant);
+    cx.partner = Some((a_side, a_config.clone()));
     let previous_a = previous.map(|p| p.dominant.clone());
     let previous_b = previous.and_then(|p| p.nondominant.clone());
 
@@ -440,8 +444,37 @@ fn place(
                 .neutral_space
                 .point(location::NEUTRAL_HEIGHT, Lateral::Centre, Distance::Neutral)
                 .map_or(Vec3::ZERO, |p| p.position);
+            // The other hand's wrist, not the site, goes to the neutral-space point: a hand
+            // touching the base with its fingers pointing forward then has room in front of
+            // the body (the site alone there would put that wrist against the chest).
+            let normal = (*rotation * part.normal).normalize_or(Vec3::Z);
+            let offset = match (target, cx.partner.clone()) {
+                (Some(t), Some((partner_side, partner_config))) => {
+                    let (_, partner_frames, partner_rotation) =
+                        placer.shape_hand(partner_side, &partner_config, None, &mut Vec::new());
+                    let partner_part = t
+                        .hand_part
+                        .as_ref()
+                        .and_then(|h| {
+                            parts::notated_part(avatar, partner_side, &partner_frames, h, mirror_lr)
+                                .ok()
+                        })
+                        .or_else(|| {
+                            parts::default_part(
+                                avatar,
+                                partner_side,
+                                &partner_frames,
+                                partner_rotation,
+                                -normal,
+                            )
+                        });
+                    let (gap, _) = location::contact_distance(avatar, t.contact);
+                    partner_part.map_or(Vec3::ZERO, |p| partner_rotation * p.point - normal * gap)
+                }
+                _ => Vec3::ZERO,
+            };
             let spot = Spot {
-                target: point,
+                target: point + offset,
                 approach: *rotation * part.normal,
                 distance: 0.0,
                 label: "base for the other hand, in front of the chest".to_string(),
