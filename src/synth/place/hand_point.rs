@@ -165,7 +165,7 @@ pub fn place_hand_point(
 /// Place a hand point as `request` says, warm-started from the previous frame's arm when a
 /// target moves along a path: the first wrist target then already allows for the wrist's
 /// limits (and when the wanted rotation is beyond them, the previous frame's wrist angles
-/// are tried first), so the search usually ends after one or two solves. The pose's
+/// are tried first), so the search usually ends after one solve. The pose's
 /// `orientation_error` is against `request.hand_rotation`.
 pub fn place_hand_point_from(
     rig: &ArmRig,
@@ -179,6 +179,28 @@ pub fn place_hand_point_from(
         hand_rotation,
         swivel_offset,
     } = *request;
+    let miss = |arm: &ArmPose| (arm.wrist + arm.hand_rotation * hand_point).distance(target);
+    let untwisted = |arm: &ArmPose| {
+        let twist = Quat::from_axis_angle(rig.hand_rest.distal, arm.pronation * rig.side.sign());
+        (arm.forearm_rotation * twist.conjugate()).normalize()
+    };
+    let place = |held: Quat, hint: f32| reach_point(rig, environment, held, request, hint);
+    // Along a path, the previous frame's wrist angles usually still place the point: tried
+    // first when the wrist could not reach the wanted rotation there (one solve), after the
+    // plain solve otherwise.
+    let held_from = |previous: &ArmPose| {
+        place(
+            untwisted(previous).conjugate() * previous.hand_rotation,
+            previous.elbow_flexion,
+        )
+    };
+    let previous_held = warm.filter(|arm| arm.orientation_error > ORIENTATION_TOLERANCE);
+    if let Some(previous) = previous_held {
+        let arm = held_from(previous);
+        if miss(&arm) < PLACEMENT_TOLERANCE {
+            return arm;
+        }
+    }
     let first_guess = warm.map_or(hand_rotation, |arm| arm.hand_rotation);
     let wrist = target - first_guess * hand_point;
     let first = solve_arm(
@@ -191,21 +213,11 @@ pub fn place_hand_point_from(
             use_clavicle: true,
         },
     );
-    let miss = |arm: &ArmPose| (arm.wrist + arm.hand_rotation * hand_point).distance(target);
     if miss(&first) < PLACEMENT_TOLERANCE {
         return first;
     }
-    let untwisted = |arm: &ArmPose| {
-        let twist = Quat::from_axis_angle(rig.hand_rest.distal, arm.pronation * rig.side.sign());
-        (arm.forearm_rotation * twist.conjugate()).normalize()
-    };
-    let place = |held: Quat, hint: f32| reach_point(rig, environment, held, request, hint);
-    // Along a path, the wrist angles of the previous frame usually still place the point.
-    if let Some(previous) = warm {
-        let arm = place(
-            untwisted(previous).conjugate() * previous.hand_rotation,
-            previous.elbow_flexion,
-        );
+    if let Some(previous) = warm.filter(|_| previous_held.is_none()) {
+        let arm = held_from(previous);
         if miss(&arm) < PLACEMENT_TOLERANCE {
             return arm;
         }
