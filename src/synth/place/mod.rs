@@ -14,7 +14,8 @@
 //! Files: [`config`] (per-hand configuration, symmetry), `orient` (rotation with defaults),
 //! `shapes` (handshape cache), [`hand_frames`] (the posed hand seen from its wrist), `parts`
 //! (notated and default hand parts), `location` (sites, grid, distances), `resolve` (which
-//! hand first, constellations, co-reference), `placer` (the [`Placer`]), [`posture`] (the
+//! hand goes where and first, co-reference), `spots` (the target each plan gives: body, other
+//! hand, constellation), `placer` (the [`Placer`]), [`posture`] (the
 //! kernels: hand point on a target, arm and hand into a pose).
 
 pub mod config;
@@ -28,6 +29,7 @@ mod point_reach;
 pub mod posture;
 mod resolve;
 mod shapes;
+mod spots;
 mod state;
 
 pub use location::NEUTRAL_HEIGHT;

@@ -2,12 +2,15 @@
 //! they are placed (a hand whose location is on the other hand or arm waits until that hand
 //! is posed), and the co-reference names.
 
-use glam::{Quat, Vec3};
+use glam::Vec3;
 
 use super::config;
-use super::location::{self, Anchor, Place, Reading};
+use super::location::{self, Reading};
 use super::parts::{self, HandPart};
-use super::placer::{Aim, NamedPlace, Placer, Spot, other_config, side_word};
+use super::placer::{Aim, NamedPlace, Placer, Spot, other_config};
+use super::spots::{
+    Context, anchor_spot, neutral, notated, other_hand_spot, pair_first, pair_second_spot,
+};
 use super::state::{HandState, PlaceWarning, ResolvedPosture};
 use crate::avatar::{Avatar, Distance, Lateral};
 use crate::phonology::defaults::location_or_default;
@@ -83,14 +86,6 @@ fn base_config(target: Option<&HandLocation>) -> HandConfig {
         palm_dir: Direction::parse(if dorsal { "d" } else { "u" }).ok(),
         ..HandConfig::default()
     }
-}
-
-struct Context<'a> {
-    avatar: &'a Avatar,
-    left_dominant: bool,
-    warnings: Vec<PlaceWarning>,
-    /// The dominant-role hand and its configuration, for placing a base for it.
-    partner: Option<(Side, HandConfig)>,
 }
 
 pub(super) fn resolve(
@@ -284,14 +279,6 @@ fn plans(
                 (Plan::Body(default, a_reading), b)
             }
         },
-    }
-}
-
-/// Neutral space as a location.
-fn neutral() -> BodyArmLocation {
-    BodyArmLocation {
-        site: Some(BodySite::NeutralSpace),
-        ..BodyArmLocation::default()
     }
 }
 
@@ -523,212 +510,5 @@ fn contact_kind(plan: &Plan) -> Option<Contact> {
         Plan::OnOther(location) => location.contact,
         Plan::PairSecond(pair) => pair.contact,
         _ => None,
-    }
-}
-
-fn notated(
-    cx: &mut Context<'_>,
-    side: Side,
-    frames: &super::hand_frames::HandFrames,
-    part: &HandLocation,
-    mirror_lr: bool,
-) -> Option<HandPart> {
-    match parts::notated_part(cx.avatar, side, frames, part, mirror_lr) {
-        Ok(part) => Some(part),
-        Err(message) => {
-            cx.warnings.push(PlaceWarning::hand(
-                WarningKind::Location,
-                side,
-                format!("{message}; the part nearest the site is used"),
-            ));
-            None
-        }
-    }
-}
-
-/// The spot of a body/arm place: the mean of its anchors, moved out along their normal.
-fn anchor_spot(cx: &mut Context<'_>, side: Side, place: &Place, other: Option<&HandState>) -> Spot {
-    let mut position = Vec3::ZERO;
-    let mut normal = Vec3::ZERO;
-    for anchor in &place.anchors {
-        let (p, n) = match anchor {
-            Anchor::Fixed(p, n) => (*p, *n),
-            Anchor::OtherLimb(site) => {
-                match other.and_then(|o| o.frames.posed_site(site, &o.arm)) {
-                    Some(posed) => posed,
-                    None => {
-                        cx.warnings.push(PlaceWarning::hand(
-                        WarningKind::Unsupported,
-                        side,
-                        format!(
-                            "`{}` is on the other arm, which is itself placed on this one; the other arm is taken as it hangs at rest",
-                            site.name
-                        ),
-                    ));
-                        (site.rest_position(&cx.avatar.skeleton), site.normal)
-                    }
-                }
-            }
-        };
-        position += p;
-        normal += n;
-    }
-    let n = place.anchors.len().max(1) as f32;
-    let normal = normal.normalize_or(Vec3::Z);
-    Spot {
-        target: position / n + normal * place.distance,
-        approach: normal,
-        distance: place.distance,
-        label: place.label.clone(),
-    }
-}
-
-/// The spot on the other hand's posed site for a `location_hand`.
-fn other_hand_spot(
-    cx: &mut Context<'_>,
-    side: Side,
-    location: &HandLocation,
-    other: Option<&HandState>,
-) -> Spot {
-    let (distance, contact_word) = location::contact_distance(cx.avatar, location.contact);
-    let Some(other) = other else {
-        cx.warnings.push(PlaceWarning::hand(
-            WarningKind::Location,
-            side,
-            "the location is on the other hand, which takes no part; neutral space is used",
-        ));
-        return neutral_spot(cx, side);
-    };
-    // The other hand's sides are read as written for it (no symmetry mirroring).
-    let bare = HandLocation {
-        hand_part: None,
-        ..location.clone()
-    };
-    match parts::notated_part(
-        cx.avatar,
-        other.side,
-        &other.frames,
-        &bare,
-        cx.left_dominant,
-    ) {
-        Ok(part) => {
-            let wrist = other.arm.wrist;
-            let rotation = other.arm.hand_rotation;
-            let site = wrist + rotation * part.point;
-            let normal = (rotation * part.normal).normalize_or(Vec3::Z);
-            Spot {
-                target: site + normal * distance,
-                approach: normal,
-                distance,
-                label: format!(
-                    "{} of the {}, {contact_word}",
-                    part.name,
-                    side_word(other.side)
-                ),
-            }
-        }
-        Err(message) => {
-            cx.warnings.push(PlaceWarning::hand(
-                WarningKind::Location,
-                side,
-                format!("{message}; the other hand's palm is used"),
-            ));
-            let site = other.reached_point();
-            Spot {
-                target: site,
-                approach: other.arm.hand_rotation * Vec3::Z,
-                distance,
-                label: format!("the {}, {contact_word}", side_word(other.side)),
-            }
-        }
-    }
-}
-
-fn neutral_spot(cx: &mut Context<'_>, side: Side) -> Spot {
-    let reading = Reading {
-        side,
-        mirror_lr: false,
-        both_hands: false,
-    };
-    let place =
-        location::body_place(cx.avatar, &neutral(), reading).expect("neutral space resolves");
-    anchor_spot(cx, side, &place, None)
-}
-
-/// The meeting point of a constellation (its body location, or neutral space on the midline).
-fn meeting_point(cx: &mut Context<'_>, side: Side, pair: &HandConstellation) -> Spot {
-    let reading = Reading {
-        side,
-        mirror_lr: cx.left_dominant,
-        both_hands: false,
-    };
-    let location = pair.at.clone().unwrap_or_else(|| BodyArmLocation {
-        site: Some(BodySite::Chest),
-        ..BodyArmLocation::default()
-    });
-    let place = match location::body_place(cx.avatar, &location, reading) {
-        Ok(place) => place,
-        Err(message) => {
-            cx.warnings.push(PlaceWarning::hand(
-                WarningKind::Location,
-                side,
-                format!("{message}; the hands meet in front of the chest"),
-            ));
-            location::body_place(cx.avatar, &neutral(), reading).expect("neutral space resolves")
-        }
-    };
-    anchor_spot(cx, side, &place, None)
-}
-
-/// The non-dominant hand of a constellation: its part half the gap from the meeting point.
-fn pair_first(
-    cx: &mut Context<'_>,
-    side: Side,
-    frames: &super::hand_frames::HandFrames,
-    rotation: Quat,
-    pair: &HandConstellation,
-    mirror_lr: bool,
-) -> (HandPart, Spot, bool) {
-    let toward_other = side.opposite().lateral();
-    let part = pair
-        .pair
-        .as_ref()
-        .and_then(|p| notated(cx, side, frames, &p.1, mirror_lr))
-        .unwrap_or_else(|| {
-            parts::default_part(cx.avatar, side, frames, rotation, toward_other)
-                .expect("every hand has a palm site")
-        });
-    let meeting = meeting_point(cx, side, pair);
-    let (gap, contact_word) = location::contact_distance(cx.avatar, pair.contact);
-    let facing = (rotation * part.normal).normalize_or(toward_other);
-    let spot = Spot {
-        target: meeting.target - facing * (gap * 0.5),
-        approach: facing,
-        distance: gap,
-        label: format!("{}, hands {contact_word}", meeting.label),
-    };
-    let contact = matches!(pair.contact, Some(Contact::Touch | Contact::Close));
-    (part, spot, contact)
-}
-
-/// The dominant hand of a constellation: at the other hand's posed part, the gap out along
-/// that part's normal.
-fn pair_second_spot(
-    cx: &mut Context<'_>,
-    side: Side,
-    pair: &HandConstellation,
-    other: Option<&HandState>,
-) -> Spot {
-    let (gap, contact_word) = location::contact_distance(cx.avatar, pair.contact);
-    let Some(other) = other else {
-        return neutral_spot(cx, side);
-    };
-    let site = other.reached_point();
-    let facing = other.approach;
-    Spot {
-        target: site + facing * gap,
-        approach: facing,
-        distance: gap,
-        label: format!("at the {}, {contact_word}", side_word(other.side)),
     }
 }

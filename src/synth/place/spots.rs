@@ -1,0 +1,247 @@
+//! Where a plan puts a hand: the spot (target, approach normal, distance, label) of a body
+//! or arm place, of a site on the other hand, of each side of a constellation, and the
+//! notated hand part with its warning when it cannot be found.
+
+use glam::{Quat, Vec3};
+
+use super::hand_frames::HandFrames;
+use super::location::{self, Anchor, Place, Reading};
+use super::parts::{self, HandPart};
+use super::placer::{Spot, side_word};
+use super::state::{HandState, PlaceWarning};
+use crate::avatar::Avatar;
+use crate::phonology::HandConfig;
+use crate::phonology::location::{
+    BodyArmLocation, BodySite, Contact, HandConstellation, HandLocation,
+};
+use crate::synth::WarningKind;
+use crate::synth::side::Side;
+
+/// What resolving one posture carries along.
+pub(super) struct Context<'a> {
+    pub avatar: &'a Avatar,
+    pub left_dominant: bool,
+    pub warnings: Vec<PlaceWarning>,
+    /// The dominant-role hand and its configuration, for placing a base for it.
+    pub partner: Option<(Side, HandConfig)>,
+}
+
+/// Neutral space as a location.
+pub(super) fn neutral() -> BodyArmLocation {
+    BodyArmLocation {
+        site: Some(BodySite::NeutralSpace),
+        ..BodyArmLocation::default()
+    }
+}
+
+pub(super) fn notated(
+    cx: &mut Context<'_>,
+    side: Side,
+    frames: &HandFrames,
+    part: &HandLocation,
+    mirror_lr: bool,
+) -> Option<HandPart> {
+    match parts::notated_part(cx.avatar, side, frames, part, mirror_lr) {
+        Ok(part) => Some(part),
+        Err(message) => {
+            cx.warnings.push(PlaceWarning::hand(
+                WarningKind::Location,
+                side,
+                format!("{message}; the part nearest the site is used"),
+            ));
+            None
+        }
+    }
+}
+
+/// The spot of a body/arm place: the mean of its anchors, moved out along their normal.
+pub(super) fn anchor_spot(
+    cx: &mut Context<'_>,
+    side: Side,
+    place: &Place,
+    other: Option<&HandState>,
+) -> Spot {
+    let mut position = Vec3::ZERO;
+    let mut normal = Vec3::ZERO;
+    for anchor in &place.anchors {
+        let (p, n) = match anchor {
+            Anchor::Fixed(p, n) => (*p, *n),
+            Anchor::OtherLimb(site) => {
+                match other.and_then(|o| o.frames.posed_site(site, &o.arm)) {
+                    Some(posed) => posed,
+                    None => {
+                        cx.warnings.push(PlaceWarning::hand(
+                        WarningKind::Unsupported,
+                        side,
+                        format!(
+                            "`{}` is on the other arm, which is itself placed on this one; the other arm is taken as it hangs at rest",
+                            site.name
+                        ),
+                    ));
+                        (site.rest_position(&cx.avatar.skeleton), site.normal)
+                    }
+                }
+            }
+        };
+        position += p;
+        normal += n;
+    }
+    let n = place.anchors.len().max(1) as f32;
+    let normal = normal.normalize_or(Vec3::Z);
+    Spot {
+        target: position / n + normal * place.distance,
+        approach: normal,
+        distance: place.distance,
+        label: place.label.clone(),
+    }
+}
+
+/// The spot on the other hand's posed site for a `location_hand`.
+pub(super) fn other_hand_spot(
+    cx: &mut Context<'_>,
+    side: Side,
+    location: &HandLocation,
+    other: Option<&HandState>,
+) -> Spot {
+    let (distance, contact_word) = location::contact_distance(cx.avatar, location.contact);
+    let Some(other) = other else {
+        cx.warnings.push(PlaceWarning::hand(
+            WarningKind::Location,
+            side,
+            "the location is on the other hand, which takes no part; neutral space is used",
+        ));
+        return neutral_spot(cx, side);
+    };
+    // The other hand's sides are read as written for it (no symmetry mirroring).
+    let bare = HandLocation {
+        hand_part: None,
+        ..location.clone()
+    };
+    match parts::notated_part(
+        cx.avatar,
+        other.side,
+        &other.frames,
+        &bare,
+        cx.left_dominant,
+    ) {
+        Ok(part) => {
+            let wrist = other.arm.wrist;
+            let rotation = other.arm.hand_rotation;
+            let site = wrist + rotation * part.point;
+            let normal = (rotation * part.normal).normalize_or(Vec3::Z);
+            Spot {
+                target: site + normal * distance,
+                approach: normal,
+                distance,
+                label: format!(
+                    "{} of the {}, {contact_word}",
+                    part.name,
+                    side_word(other.side)
+                ),
+            }
+        }
+        Err(message) => {
+            cx.warnings.push(PlaceWarning::hand(
+                WarningKind::Location,
+                side,
+                format!("{message}; the other hand's palm is used"),
+            ));
+            let site = other.reached_point();
+            Spot {
+                target: site,
+                approach: other.arm.hand_rotation * Vec3::Z,
+                distance,
+                label: format!("the {}, {contact_word}", side_word(other.side)),
+            }
+        }
+    }
+}
+
+pub(super) fn neutral_spot(cx: &mut Context<'_>, side: Side) -> Spot {
+    let reading = Reading {
+        side,
+        mirror_lr: false,
+        both_hands: false,
+    };
+    let place =
+        location::body_place(cx.avatar, &neutral(), reading).expect("neutral space resolves");
+    anchor_spot(cx, side, &place, None)
+}
+
+/// The meeting point of a constellation (its body location, or neutral space on the midline).
+pub(super) fn meeting_point(cx: &mut Context<'_>, side: Side, pair: &HandConstellation) -> Spot {
+    let reading = Reading {
+        side,
+        mirror_lr: cx.left_dominant,
+        both_hands: false,
+    };
+    let location = pair.at.clone().unwrap_or_else(|| BodyArmLocation {
+        site: Some(BodySite::Chest),
+        ..BodyArmLocation::default()
+    });
+    let place = match location::body_place(cx.avatar, &location, reading) {
+        Ok(place) => place,
+        Err(message) => {
+            cx.warnings.push(PlaceWarning::hand(
+                WarningKind::Location,
+                side,
+                format!("{message}; the hands meet in front of the chest"),
+            ));
+            location::body_place(cx.avatar, &neutral(), reading).expect("neutral space resolves")
+        }
+    };
+    anchor_spot(cx, side, &place, None)
+}
+
+/// The non-dominant hand of a constellation: its part half the gap from the meeting point.
+pub(super) fn pair_first(
+    cx: &mut Context<'_>,
+    side: Side,
+    frames: &HandFrames,
+    rotation: Quat,
+    pair: &HandConstellation,
+    mirror_lr: bool,
+) -> (HandPart, Spot, bool) {
+    let toward_other = side.opposite().lateral();
+    let part = pair
+        .pair
+        .as_ref()
+        .and_then(|p| notated(cx, side, frames, &p.1, mirror_lr))
+        .unwrap_or_else(|| {
+            parts::default_part(cx.avatar, side, frames, rotation, toward_other)
+                .expect("every hand has a palm site")
+        });
+    let meeting = meeting_point(cx, side, pair);
+    let (gap, contact_word) = location::contact_distance(cx.avatar, pair.contact);
+    let facing = (rotation * part.normal).normalize_or(toward_other);
+    let spot = Spot {
+        target: meeting.target - facing * (gap * 0.5),
+        approach: facing,
+        distance: gap,
+        label: format!("{}, hands {contact_word}", meeting.label),
+    };
+    let contact = matches!(pair.contact, Some(Contact::Touch | Contact::Close));
+    (part, spot, contact)
+}
+
+/// The dominant hand of a constellation: at the other hand's posed part, the gap out along
+/// that part's normal.
+pub(super) fn pair_second_spot(
+    cx: &mut Context<'_>,
+    side: Side,
+    pair: &HandConstellation,
+    other: Option<&HandState>,
+) -> Spot {
+    let (gap, contact_word) = location::contact_distance(cx.avatar, pair.contact);
+    let Some(other) = other else {
+        return neutral_spot(cx, side);
+    };
+    let site = other.reached_point();
+    let facing = other.approach;
+    Spot {
+        target: site + facing * gap,
+        approach: facing,
+        distance: gap,
+        label: format!("at the {}, {contact_word}", side_word(other.side)),
+    }
+}
