@@ -71,6 +71,13 @@ fn touching_the_nose_puts_the_index_fingertip_on_the_nose_on_both_avatars_with_e
             assert!(state.label.contains("digit2_tip"), "{}", state.label);
             let w = world(&avatar, &placer, &resolved);
             let d = part_position(&w, state).distance(nose);
+            // What the performer records for the metrics names the same point.
+            let mark = state.target_mark(0, 0.0);
+            assert_eq!(
+                (mark.hand_joint, mark.hand_offset),
+                (state.hand_joint, state.hand_offset)
+            );
+            assert!(mark.position.distance(nose) < 1e-6 && mark.wanted_distance == 0.0);
             assert!(
                 d < 1e-3,
                 "{} {hand:?}: fingertip {:.2} mm from the nose ({:?})",

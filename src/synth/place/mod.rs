@@ -1,4 +1,4 @@
-//! Static postures on the avatar (issue 5 "Location"; `docs/synthesis.md` §6): from a
+//! Static postures on the avatar (issue 5 "Location"; `docs/synthesis.md` §7): from a
 //! phonology [`Posture`](crate::phonology::Posture), the sign's flags and the previous
 //! posture, where each active hand's notated part must be, how the hand is shaped and turned,
 //! and the arms solved for it.
@@ -15,8 +15,9 @@
 //! `shapes` (handshape cache), [`hand_frames`] (the posed hand seen from its wrist), `parts`
 //! (notated and default hand parts), `location` (sites, grid, distances), `resolve` (which
 //! hand goes where and first, co-reference), `spots` (the target each plan gives: body, other
-//! hand, constellation), `placer` (the [`Placer`]), [`posture`] (the
-//! kernels: hand point on a target, arm and hand into a pose).
+//! hand, constellation), `placer` (the [`Placer`]), [`hand_point`] and
+//! `point_reach` (a hand point on a target, exactly, with the elbow helping the wrist),
+//! [`posture`] (a solved arm and hand into a pose).
 
 pub mod config;
 pub mod hand_frames;
