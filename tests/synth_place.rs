@@ -401,3 +401,40 @@ fn a_tagged_location_is_found_again_by_its_name() {
         unknown.warnings
     );
 }
+
+#[test]
+fn up_down_and_in_out_symmetry_mirror_the_other_hand_s_directions_too() {
+    use signloom::phonology::Direction;
+    let avatar = &avatars()[0];
+    for (names, fingers, palm) in [
+        (
+            "hamsymmlr,hamflathand,hamextfingerul,hampalml,hamneutralspace",
+            "ur",
+            "r",
+        ),
+        (
+            "hamsymmlr,hamlargemod,hamflathand,hamextfingerul,hampalml,hamneutralspace",
+            "dr",
+            "r",
+        ),
+        (
+            "hamsymmlr,hamfingerstraightmod,hamflathand,hamextfingerol,hampalmd,hamneutralspace",
+            "ir",
+            "d",
+        ),
+    ] {
+        let spec = sign(names);
+        let (_, resolved) = resolve(avatar, Side::Right, &spec);
+        let other = resolved.nondominant.as_ref().expect("two hands");
+        assert_eq!(
+            other.config.ext_finger_dir,
+            Direction::parse(fingers).ok(),
+            "{names}"
+        );
+        assert_eq!(
+            other.config.palm_dir,
+            Direction::parse(palm).ok(),
+            "{names}"
+        );
+    }
+}
