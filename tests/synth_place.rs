@@ -71,6 +71,13 @@ fn touching_the_nose_puts_the_index_fingertip_on_the_nose_on_both_avatars_with_e
             assert!(state.label.contains("digit2_tip"), "{}", state.label);
             let w = world(&avatar, &placer, &resolved);
             let d = part_position(&w, state).distance(nose);
+            // What the performer records for the metrics names the same point.
+            let mark = state.target_mark(0, 0.0);
+            assert_eq!(
+                (mark.hand_joint, mark.hand_offset),
+                (state.hand_joint, state.hand_offset)
+            );
+            assert!(mark.position.distance(nose) < 1e-6 && mark.wanted_distance == 0.0);
             assert!(
                 d < 1e-3,
                 "{} {hand:?}: fingertip {:.2} mm from the nose ({:?})",
@@ -393,4 +400,41 @@ fn a_tagged_location_is_found_again_by_its_name() {
         "{:?}",
         unknown.warnings
     );
+}
+
+#[test]
+fn up_down_and_in_out_symmetry_mirror_the_other_hand_s_directions_too() {
+    use signloom::phonology::Direction;
+    let avatar = &avatars()[0];
+    for (names, fingers, palm) in [
+        (
+            "hamsymmlr,hamflathand,hamextfingerul,hampalml,hamneutralspace",
+            "ur",
+            "r",
+        ),
+        (
+            "hamsymmlr,hamlargemod,hamflathand,hamextfingerul,hampalml,hamneutralspace",
+            "dr",
+            "r",
+        ),
+        (
+            "hamsymmlr,hamfingerstraightmod,hamflathand,hamextfingerol,hampalmd,hamneutralspace",
+            "ir",
+            "d",
+        ),
+    ] {
+        let spec = sign(names);
+        let (_, resolved) = resolve(avatar, Side::Right, &spec);
+        let other = resolved.nondominant.as_ref().expect("two hands");
+        assert_eq!(
+            other.config.ext_finger_dir,
+            Direction::parse(fingers).ok(),
+            "{names}"
+        );
+        assert_eq!(
+            other.config.palm_dir,
+            Direction::parse(palm).ok(),
+            "{names}"
+        );
+    }
 }

@@ -1,4 +1,4 @@
-//! Static postures on the avatar (issue 5 "Location"; `docs/synthesis.md` §6): from a
+//! Static postures on the avatar (issue 5 "Location"; `docs/synthesis.md` §7): from a
 //! phonology [`Posture`](crate::phonology::Posture), the sign's flags and the previous
 //! posture, where each active hand's notated part must be, how the hand is shaped and turned,
 //! and the arms solved for it.
@@ -14,8 +14,10 @@
 //! Files: [`config`] (per-hand configuration, symmetry), `orient` (rotation with defaults),
 //! `shapes` (handshape cache), [`hand_frames`] (the posed hand seen from its wrist), `parts`
 //! (notated and default hand parts), `location` (sites, grid, distances), `resolve` (which
-//! hand first, constellations, co-reference), `placer` (the [`Placer`]), [`posture`] (the
-//! kernels: hand point on a target, arm and hand into a pose).
+//! hand goes where and first, co-reference), `spots` (the target each plan gives: body, other
+//! hand, constellation), `placer` (the [`Placer`]), [`hand_point`] and
+//! `point_reach` (a hand point on a target, exactly, with the elbow helping the wrist),
+//! [`posture`] (a solved arm and hand into a pose).
 
 pub mod config;
 pub mod hand_frames;
@@ -28,10 +30,11 @@ mod point_reach;
 pub mod posture;
 mod resolve;
 mod shapes;
+mod spots;
 mod state;
 
 pub use location::NEUTRAL_HEIGHT;
 pub use parts::{FREE_DIGIT_REACH, TIE_DISTANCE};
-pub use placer::Placer;
+pub use placer::{ORIENTATION_REPORT, Placer};
 pub use shapes::DEFAULT_HANDSHAPE;
 pub use state::{HandState, PlaceWarning, ResolvedPosture};
