@@ -8,6 +8,7 @@
 
 pub mod app;
 pub mod avatar;
+pub mod export;
 pub mod lexicon;
 pub mod metrics;
 pub mod notation;

@@ -1,0 +1,218 @@
+//! The body as the collision checks see it, in any pose: capsules for each upper arm,
+//! forearm and hand, and the torso and head proxies the arm IK keeps clear of
+//! (`synth::rig::arm_environment`), carried by their joints so they follow the spine and
+//! neck. One [`BodyProxies`] is built per avatar; [`BodyProxies::pose`] places it for a frame.
+
+use glam::Vec3;
+
+use super::capsule::Capsule;
+use crate::avatar::{Avatar, JointId, Side, WorldPose};
+use crate::synth::rig::{RigError, arm_environment, arm_rig, joint};
+
+/// A point fixed in a joint's frame.
+#[derive(Clone, Copy, Debug, PartialEq)]
+struct Anchor {
+    joint: JointId,
+    offset: Vec3,
+}
+
+impl Anchor {
+    /// The anchor of rest-pose world point `point` on `joint`.
+    fn at_rest(avatar: &Avatar, joint: JointId, point: Vec3) -> Anchor {
+        Anchor {
+            joint,
+            offset: point - avatar.skeleton.get(joint).rest_centre,
+        }
+    }
+
+    fn world(&self, pose: &WorldPose) -> Vec3 {
+        pose.point(self.joint, self.offset)
+    }
+}
+
+/// A capsule whose axis ends ride on joints.
+#[derive(Clone, Copy, Debug, PartialEq)]
+struct CarriedCapsule {
+    a: Anchor,
+    b: Anchor,
+    radius: f32,
+}
+
+impl CarriedCapsule {
+    fn world(&self, pose: &WorldPose) -> Capsule {
+        Capsule::new(self.a.world(pose), self.b.world(pose), self.radius)
+    }
+}
+
+/// One arm's capsules.
+#[derive(Clone, Copy, Debug, PartialEq)]
+struct ArmProxies {
+    upper_arm: CarriedCapsule,
+    forearm: CarriedCapsule,
+    hand: CarriedCapsule,
+}
+
+/// The collision proxies of one avatar, ready to be posed.
+#[derive(Clone, Debug, PartialEq)]
+pub struct BodyProxies {
+    torso: Option<CarriedCapsule>,
+    head: Option<CarriedCapsule>,
+    left: ArmProxies,
+    right: ArmProxies,
+}
+
+/// The proxies placed for one frame (world coordinates, metres).
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct PosedBody {
+    /// Torso proxy, when the avatar's body has chest and abdomen.
+    pub torso: Option<Capsule>,
+    /// Head proxy, when the avatar's body has jaw and cranium.
+    pub head: Option<Capsule>,
+    /// Left arm.
+    pub left: PosedArm,
+    /// Right arm.
+    pub right: PosedArm,
+}
+
+/// One arm's capsules for one frame.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct PosedArm {
+    /// Shoulder → elbow.
+    pub upper_arm: Capsule,
+    /// Elbow → wrist.
+    pub forearm: Capsule,
+    /// Wrist → the knuckles' centre, as thick as the palm: the capsule inscribed in the
+    /// palm, so any overlap it shows is a real one.
+    pub hand: Capsule,
+}
+
+impl PosedBody {
+    /// The arm on `side`.
+    pub fn arm(&self, side: Side) -> &PosedArm {
+        match side {
+            Side::Left => &self.left,
+            Side::Right => &self.right,
+        }
+    }
+}
+
+impl BodyProxies {
+    /// The proxies of `avatar`: arm radii from the rig (the body's own capsules), the torso
+    /// and head capsules of the IK environment, the hand from the palm box.
+    pub fn new(avatar: &Avatar) -> Result<BodyProxies, RigError> {
+        let environment = arm_environment(avatar);
+        let carried = |capsule: Capsule, low: &str, high: &str| -> Result<_, RigError> {
+            Ok(CarriedCapsule {
+                a: Anchor::at_rest(avatar, joint(avatar, low)?, capsule.a),
+                b: Anchor::at_rest(avatar, joint(avatar, high)?, capsule.b),
+                radius: capsule.radius,
+            })
+        };
+        // The torso proxy runs from the abdomen's centre (carried by vl1) to the chest's
+        // (vt6), the head's from the jaw to the cranium (both on the skull base).
+        let torso = environment
+            .torso
+            .map(|c| carried(c, "vl1", "vt6"))
+            .transpose()?;
+        let head = environment
+            .head
+            .map(|c| carried(c, "skullbase", "skullbase"))
+            .transpose()?;
+        Ok(BodyProxies {
+            torso,
+            head,
+            left: arm_proxies(avatar, Side::Left)?,
+            right: arm_proxies(avatar, Side::Right)?,
+        })
+    }
+
+    /// The proxies where `pose` (the avatar's forward kinematics of a frame) puts them.
+    pub fn pose(&self, pose: &WorldPose) -> PosedBody {
+        let arm = |proxies: &ArmProxies| PosedArm {
+            upper_arm: proxies.upper_arm.world(pose),
+            forearm: proxies.forearm.world(pose),
+            hand: proxies.hand.world(pose),
+        };
+        PosedBody {
+            torso: self.torso.map(|c| c.world(pose)),
+            head: self.head.map(|c| c.world(pose)),
+            left: arm(&self.left),
+            right: arm(&self.right),
+        }
+    }
+}
+
+fn arm_proxies(avatar: &Avatar, side: Side) -> Result<ArmProxies, RigError> {
+    let rig = arm_rig(avatar, side)?;
+    let p = side.prefix();
+    let shoulder = joint(avatar, &format!("{p}shoulder"))?;
+    let elbow = joint(avatar, &format!("{p}elbow"))?;
+    let wrist = joint(avatar, &format!("{p}radiocarpal"))?;
+    let centre = |id: JointId| avatar.skeleton.get(id).rest_centre;
+    let mut knuckles = Vec3::ZERO;
+    for digit in 2..=5 {
+        knuckles += centre(joint(avatar, &format!("{p}metacarpophalangeal_{digit}"))?) / 4.0;
+    }
+    let hand_radius = palm_half_thickness(avatar, side).unwrap_or(rig.forearm_radius);
+    let on = |id: JointId| Anchor {
+        joint: id,
+        offset: Vec3::ZERO,
+    };
+    Ok(ArmProxies {
+        upper_arm: CarriedCapsule {
+            a: on(shoulder),
+            b: on(elbow),
+            radius: rig.upper_arm_radius,
+        },
+        forearm: CarriedCapsule {
+            a: on(elbow),
+            b: on(wrist),
+            radius: rig.forearm_radius,
+        },
+        hand: CarriedCapsule {
+            a: on(wrist),
+            b: Anchor::at_rest(avatar, wrist, knuckles),
+            radius: hand_radius,
+        },
+    })
+}
+
+/// Half the palm box's thickness (its smallest half extent).
+fn palm_half_thickness(avatar: &Avatar, side: Side) -> Option<f32> {
+    let part = avatar.geometry.part(&format!("{}palm", side.prefix()))?;
+    match part.shape {
+        crate::avatar::Shape::Box { half_extents, .. } => Some(half_extents.min_element()),
+        _ => None,
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::avatar::{Pose, default_avatar};
+    use glam::Quat;
+
+    #[test]
+    fn at_rest_nothing_touches_and_the_proxies_follow_the_spine() {
+        let avatar = default_avatar();
+        let proxies = BodyProxies::new(&avatar).unwrap();
+        let rest = Pose::rest(&avatar.skeleton);
+        let body = proxies.pose(&avatar.skeleton.forward_kinematics(&rest));
+        let torso = body.torso.unwrap();
+        for side in Side::BOTH {
+            let arm = body.arm(side);
+            assert!(arm.upper_arm.surface_distance(&torso) > 0.01, "{side:?}");
+            assert!(arm.forearm.surface_distance(&torso) > 0.01, "{side:?}");
+            assert!(arm.hand.radius > 0.01 && arm.hand.radius < 0.02);
+        }
+        // Bending forward at the lower back carries the chest end forward and down.
+        let mut bowed = rest.clone();
+        bowed.set_rotation(
+            avatar.skeleton.joint("vl5").unwrap(),
+            Quat::from_rotation_x(0.4),
+        );
+        let bent = proxies.pose(&avatar.skeleton.forward_kinematics(&bowed));
+        let chest_end = bent.torso.unwrap().b;
+        assert!(chest_end.z > torso.b.z + 0.05, "{chest_end} vs {}", torso.b);
+    }
+}
