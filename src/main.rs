@@ -33,6 +33,8 @@ enum Command {
     Check(cli::check::CheckArgs),
     /// Convert signs between HNS-SiGML and HamNoSys text.
     Convert(cli::convert::ConvertArgs),
+    /// Perform signs on an avatar and write the animation (json, bvh or a summary).
+    Animate(cli::animate::AnimateArgs),
     /// Show or re-derive an avatar (measurements, joints, sites, neutral space).
     Avatar(cli::avatar::AvatarArgs),
     /// Import, export, list and search lexicon databases.
@@ -45,6 +47,7 @@ fn main() -> ExitCode {
         None => cli::editor::run(args.file),
         Some(Command::Check(check)) => cli::check::run(&check),
         Some(Command::Convert(convert)) => cli::convert::run(&convert),
+        Some(Command::Animate(animate)) => cli::animate::run(&animate),
         Some(Command::Avatar(command)) => cli::avatar::run(command),
         Some(Command::Lexicon(lexicon)) => cli::lexicon::run(&lexicon),
     };

@@ -1,5 +1,6 @@
 //! The subcommands of the `signloom` binary, one file each.
 
+pub mod animate;
 pub mod avatar;
 pub mod check;
 pub mod convert;

@@ -1,6 +1,6 @@
 //! Animations built from real postures on the built-in avatars, for the export and metrics
 //! tests that must not wait for the performer: an index fingertip placed on a body site by
-//! the arm IK (`synth::posture`), and poses blended between key poses with a minimum-jerk
+//! the arm IK (`synth::place::posture`), and poses blended between key poses with a minimum-jerk
 //! time course, as a performer would produce them.
 
 #![allow(
@@ -12,7 +12,7 @@ use glam::{Quat, Vec3};
 use signloom::avatar::{Avatar, AvatarLibrary, Pose};
 use signloom::phonology::Handshape as BaseForm;
 use signloom::synth::handshape::{HandshapeSpec, solve_handshape};
-use signloom::synth::posture::{fingertip, place_hand_point, write_arm};
+use signloom::synth::place::posture::{fingertip, place_hand_point, write_arm};
 use signloom::synth::rig::{arm_environment, arm_rig, hand_geometry};
 use signloom::synth::{Animation, Side, SignTiming, TargetMark};
 

@@ -130,13 +130,22 @@ pub fn report(animation: &Animation, avatar: &Avatar) -> Result<MetricsReport, R
     let skeleton = &avatar.skeleton;
     let frame_count = animation.frames().len();
     let dt = 1.0 / animation.fps();
-    let scripted = scripted_contacts(animation);
-
     let mut world = WorldPose {
         orientations: Vec::new(),
         positions: Vec::new(),
         end_sites: Vec::new(),
     };
+    let targets: Vec<TargetMetrics> = animation
+        .targets
+        .iter()
+        .enumerate()
+        .map(|(index, mark)| {
+            skeleton.forward_kinematics_into(&animation.sample(mark.time), &mut world);
+            let hand = &hands[side_slot(mark.side)];
+            measure_target(avatar, hand, &world, index, mark)
+        })
+        .collect();
+
     let mut wrists: [Vec<Vec3>; 2] = [
         Vec::with_capacity(frame_count),
         Vec::with_capacity(frame_count),
@@ -154,27 +163,17 @@ pub fn report(animation: &Animation, avatar: &Avatar) -> Result<MetricsReport, R
             wrists[k].push(world.positions[hand.wrist.0]);
         }
         let body = proxies.pose(&world);
+        let in_contact = Side::BOTH.map(|side| (side, in_scripted_contact(&targets, side, t)));
         for (k, pair) in BodyPair::ALL.iter().enumerate() {
-            let excused = Side::BOTH
+            let excused = in_contact
                 .iter()
-                .any(|&side| pair.involves_hand(side) && scripted(side, t));
+                .any(|&(side, contact)| contact && pair.involves_hand(side));
             depths[k][frame] = if excused { 0.0 } else { pair.depth(&body) };
         }
         for (k, &id) in limited.iter().enumerate() {
             excess[k][frame] = skeleton.get(id).limits.excess(pose.rotation(id));
         }
     }
-
-    let targets: Vec<TargetMetrics> = animation
-        .targets
-        .iter()
-        .enumerate()
-        .map(|(index, mark)| {
-            skeleton.forward_kinematics_into(&animation.sample(mark.time), &mut world);
-            let hand = &hands[side_slot(mark.side)];
-            measure_target(avatar, hand, &world, index, mark)
-        })
-        .collect();
 
     let slots = sign_slots(animation);
     let mut limits = Vec::new();
@@ -212,7 +211,8 @@ pub fn report(animation: &Animation, avatar: &Avatar) -> Result<MetricsReport, R
     }
 
     let span_path = |side: Side, start: f32, end: f32| {
-        let frames = animation.nearest_frame(start)..animation.nearest_frame(end) + 1;
+        let first = animation.nearest_frame(start);
+        let frames = first..animation.nearest_frame(end).max(first) + 1;
         smoothness(side, start, end, &wrists[side_slot(side)][frames], dt)
     };
     let mut movements = Vec::new();
@@ -288,14 +288,12 @@ fn side_slot(side: Side) -> usize {
 
 /// Whether the hand on a side is within [`SCRIPTED_CONTACT_WINDOW`] of one of its notated
 /// touch/close moments at a time.
-fn scripted_contacts(animation: &Animation) -> impl Fn(Side, f32) -> bool + '_ {
-    move |side, t| {
-        animation.targets.iter().any(|mark| {
-            mark.side == side
-                && targets::ContactKind::for_wanted_gap(mark.wanted_distance).is_some()
-                && (mark.time - t).abs() <= SCRIPTED_CONTACT_WINDOW
-        })
-    }
+fn in_scripted_contact(targets: &[TargetMetrics], side: Side, t: f32) -> bool {
+    targets.iter().any(|target| {
+        target.side == side
+            && target.contact.is_some()
+            && (target.time - t).abs() <= SCRIPTED_CONTACT_WINDOW
+    })
 }
 
 /// The frames a sign answers for: from its start (the first sign also from frame 0) to the

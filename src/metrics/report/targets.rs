@@ -4,7 +4,9 @@
 
 use glam::Vec3;
 
-use super::tolerances::{CLOSE_BAND, CLOSE_MAX_WANTED, TOUCH_BAND, TOUCH_MAX_WANTED};
+use super::tolerances::{
+    CLOSE_BAND, CLOSE_MAX_WANTED, CONTACT_TARGET_MAX_GAP, TOUCH_BAND, TOUCH_MAX_WANTED,
+};
 use crate::avatar::{Avatar, JointId, Side, WorldPose};
 use crate::metrics::angle::angle_between;
 use crate::metrics::surface::nearest_skin;
@@ -97,6 +99,15 @@ pub struct HandReference {
     pub rest: HandFrame,
 }
 
+/// The contact `mark` asks for: by its wanted gap, provided its position lies on or near the
+/// skin (within [`CONTACT_TARGET_MAX_GAP`]). A position out in front of the body is a place
+/// in signing space whatever gap the mark carries, and has no contact to check.
+fn contact_kind(avatar: &Avatar, world: &WorldPose, mark: &TargetMark) -> Option<ContactKind> {
+    let kind = ContactKind::for_wanted_gap(mark.wanted_distance)?;
+    let (gap, _) = nearest_skin(avatar, world, mark.position, mark.side)?;
+    (gap <= CONTACT_TARGET_MAX_GAP).then_some(kind)
+}
+
 /// Measures `mark` (the animation's target number `index`) in the pose `world` at its moment.
 pub fn measure_target(
     avatar: &Avatar,
@@ -106,7 +117,7 @@ pub fn measure_target(
     mark: &TargetMark,
 ) -> TargetMetrics {
     let point = world.point(mark.hand_joint, mark.hand_offset);
-    let contact = ContactKind::for_wanted_gap(mark.wanted_distance).and_then(|kind| {
+    let contact = contact_kind(avatar, world, mark).and_then(|kind| {
         let (gap, part) = nearest_skin(avatar, world, point, mark.side)?;
         let (low, high) = kind.band();
         Some(ContactMetrics {

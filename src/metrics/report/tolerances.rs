@@ -12,6 +12,9 @@ pub const TOUCH_MAX_WANTED: f32 = TOUCH_BAND.1;
 /// A target whose wanted gap is at most this (m) but more than a touch is "close"; beyond
 /// it the target has no contact to check (the avatar's "unspecified" gap is 97 mm).
 pub const CLOSE_MAX_WANTED: f32 = CLOSE_BAND.1;
+/// A target whose position lies farther than this (m) from the skin is a place in signing
+/// space, not a contact, whatever its wanted gap: the far end of the "close" band.
+pub const CONTACT_TARGET_MAX_GAP: f32 = CLOSE_BAND.1;
 /// Palm and extended-finger directions within this angle of the notated ones pass: half of
 /// HamNoSys's 45° quantisation (§5 item 6).
 pub const ORIENTATION_TOLERANCE: f32 = 22.5 * std::f32::consts::PI / 180.0;
