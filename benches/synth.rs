@@ -1,13 +1,15 @@
 //! Synthesis kernels: one controller step, one rotation-channel step, one arm IK solve,
 //! one handshape solve (plain, and a pinch whose thumb is solved onto the finger); the
-//! performer on a typical sign, and sampling its animation.
+//! performer on a typical sign, and sampling its animation; the metrics report of that sign
+//! and its json and BVH export.
 
 use std::hint::black_box;
 
 use criterion::{Criterion, criterion_group, criterion_main};
 use glam::{Quat, Vec3};
 use signloom::avatar::default_avatar;
-use signloom::metrics::Capsule;
+use signloom::export::{PositionsDocument, write_bvh};
+use signloom::metrics::{Capsule, report};
 use signloom::notation::names::from_names;
 use signloom::notation::parse;
 use signloom::phonology::Handshape as BaseForm;
@@ -146,5 +148,27 @@ fn bench_perform(c: &mut Criterion) {
     });
 }
 
-criterion_group!(benches, bench, bench_perform);
+/// What `signloom animate` does after performing: the metrics report of a typical performed
+/// sign (FK every frame, limits, capsules, targets, LDLJ), and its json and BVH writers.
+fn bench_metrics_and_export(c: &mut Criterion) {
+    let avatar = default_avatar();
+    let text =
+        from_names("hamflathand,hamextfingeruo,hampalmd,hamchest,hammoveo,hamrepeatfromstart").text;
+    let parsed = parse(&text);
+    let (spec, _, spans) = lower_parsed_located("SIGN", &parsed);
+    let mut performer = Performer::new(&avatar).expect("the built-in avatar performs");
+    let animation = performer.perform(&[SignInput { spec, spans }], &PerformOptions::default());
+    c.bench_function("metrics::report, typical sign at 30 fps", |b| {
+        b.iter(|| black_box(report(black_box(&animation), &avatar)))
+    });
+    c.bench_function(
+        "animate json document (positions + to_json), typical sign",
+        |b| b.iter(|| black_box(PositionsDocument::new(black_box(&animation), &avatar).to_json())),
+    );
+    c.bench_function("animate bvh, typical sign", |b| {
+        b.iter(|| black_box(write_bvh(black_box(&animation), &avatar.skeleton)))
+    });
+}
+
+criterion_group!(benches, bench, bench_perform, bench_metrics_and_export);
 criterion_main!(benches);

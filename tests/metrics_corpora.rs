@@ -9,6 +9,7 @@ use std::panic::{AssertUnwindSafe, catch_unwind};
 use std::path::PathBuf;
 
 use signloom::avatar::{Avatar, default_avatar};
+use signloom::metrics::report::tolerances::{LIMIT_TOLERANCE, PENETRATION_TOLERANCE};
 use signloom::metrics::{MetricsReport, report};
 use signloom::notation::parse;
 use signloom::phonology::lower_parsed_located;
@@ -124,6 +125,10 @@ struct Collected {
     duration_s: Vec<f32>,
     synthesis: BTreeMap<&'static str, usize>,
     checks: BTreeMap<&'static str, usize>,
+    /// Signs with a joint-limit excess over tolerance, per joint.
+    limit_joints: BTreeMap<&'static str, usize>,
+    /// Signs with a penetration over tolerance, per body pair.
+    penetration_pairs: BTreeMap<String, usize>,
 }
 
 fn run(avatar: &Avatar, signs: &[(String, SignInput)]) -> Collected {
@@ -144,6 +149,8 @@ fn run(avatar: &Avatar, signs: &[(String, SignInput)]) -> Collected {
         duration_s: Vec::new(),
         synthesis: BTreeMap::new(),
         checks: BTreeMap::new(),
+        limit_joints: BTreeMap::new(),
+        penetration_pairs: BTreeMap::new(),
     };
     let mut panics = Vec::new();
     let mut non_finite = Vec::new();
@@ -183,6 +190,20 @@ fn run(avatar: &Avatar, signs: &[(String, SignInput)]) -> Collected {
         }
         for w in metrics.warnings() {
             *out.checks.entry(w.kind.as_str()).or_default() += 1;
+        }
+        for l in metrics
+            .limits
+            .iter()
+            .filter(|l| l.peak.summary.max > LIMIT_TOLERANCE)
+        {
+            *out.limit_joints.entry(l.joint_name).or_default() += 1;
+        }
+        for p in metrics
+            .penetrations
+            .iter()
+            .filter(|p| p.peak.summary.max > PENETRATION_TOLERANCE)
+        {
+            *out.penetration_pairs.entry(p.pair.describe()).or_default() += 1;
         }
     }
     assert!(
@@ -254,6 +275,28 @@ fn print_table(corpus: &str, c: &Collected) {
             c.checks.get(name).copied().unwrap_or(0)
         );
     }
+    let top = |counts: Vec<(String, usize)>| {
+        let mut counts = counts;
+        counts.sort_by(|a, b| b.1.cmp(&a.1).then(a.0.cmp(&b.0)));
+        counts
+            .iter()
+            .take(8)
+            .map(|(name, n)| format!("{name} {n}"))
+            .collect::<Vec<_>>()
+            .join(", ")
+    };
+    println!(
+        "\njoint-limit warnings by joint (signs): {}",
+        top(c
+            .limit_joints
+            .iter()
+            .map(|(k, v)| (k.to_string(), *v))
+            .collect())
+    );
+    println!(
+        "penetration warnings by pair (signs): {}",
+        top(c.penetration_pairs.clone().into_iter().collect())
+    );
 }
 
 #[test]
