@@ -214,7 +214,7 @@ fn unreadable_input_unknown_avatar_and_bad_frame_rates_stop_the_command() {
         &good_signs(),
     );
     assert_eq!(run.code, Some(2), "{}", run.stderr);
-    for fps in ["0", "-5", "NaN", "100000"] {
+    for fps in ["0", "-5", "2", "NaN", "100000"] {
         let run = animate(dir.path(), &["--fps", fps, "-o", "-"], &good_signs());
         assert_eq!(run.code, Some(2), "--fps {fps}: {}", run.stderr);
     }

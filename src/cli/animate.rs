@@ -12,26 +12,24 @@
 //! and bvh formats go to standard error as located lines (status 0). An unreadable INPUT, an
 //! unknown avatar or bad arguments stop the command (status 2).
 
+use std::io::Write;
 use std::path::Path;
 
 use anyhow::{Context, bail};
 use serde::Serialize;
 use signloom::avatar::{Avatar, AvatarLibrary};
-use signloom::export::{PositionsCollection, PositionsDocument, write_bvh};
+use signloom::export::{PositionsDocument, write_bvh};
 use signloom::metrics;
 use signloom::notation;
 use signloom::phonology;
 use signloom::sigml::{self, SigmlDocument, Sign, SignBody};
+use signloom::synth::perform::options::{MAX_FPS, MIN_FPS};
 use signloom::synth::perform::{PerformOptions, Performer, SignInput};
 use signloom::synth::{Animation, SynthWarning};
 
 use super::Status;
 use super::check::text_line;
 use super::input::{self, STDIO};
-
-/// Frame rates accepted on the command line: 1…1000 fps. Below one frame per second there
-/// is no movement to see; above 1000 a typo would allocate millions of poses.
-const FPS_RANGE: (f32, f32) = (1.0, 1000.0);
 
 /// Output formats of `animate`.
 #[derive(Clone, Copy, Debug, PartialEq, Eq, clap::ValueEnum)]
@@ -77,12 +75,13 @@ struct Prepared<'a> {
 
 /// Runs `animate`.
 pub fn run(args: &AnimateArgs) -> anyhow::Result<Status> {
-    if !(args.fps.is_finite() && args.fps >= FPS_RANGE.0 && args.fps <= FPS_RANGE.1) {
+    // The performer's own range: below it a movement is not seen, above it a typo would
+    // allocate millions of poses. Refused rather than clamped, so the output's fps is the one
+    // asked for.
+    if !(args.fps.is_finite() && (MIN_FPS..=MAX_FPS).contains(&args.fps)) {
         bail!(
-            "--fps {} is not a frame rate between {} and {}",
-            args.fps,
-            FPS_RANGE.0,
-            FPS_RANGE.1
+            "--fps {} is not a frame rate between {MIN_FPS} and {MAX_FPS}",
+            args.fps
         );
     }
     if args.each && args.format == Format::Bvh && args.output == STDIO {
@@ -118,59 +117,117 @@ pub fn run(args: &AnimateArgs) -> anyhow::Result<Status> {
         avatar: &avatar,
         options: &options,
     };
-    let performances: Vec<Performance> = if args.each {
-        prepared
-            .iter()
-            .map(|p| context.perform(&mut performer, std::slice::from_ref(p)))
-            .collect::<anyhow::Result<_>>()?
+    // Each performance is written as soon as it is made: a whole lexicon with --each needs
+    // the memory of one sign, not of all of them.
+    let mut sink = if args.each && args.format == Format::Bvh {
+        let folder = Path::new(&args.output);
+        std::fs::create_dir_all(folder)
+            .with_context(|| format!("cannot create folder {}", args.output))?;
+        Sink::Folder(folder)
     } else {
-        vec![context.perform(&mut performer, &prepared)?]
+        Sink::Stream(Output::open(&args.output)?)
     };
-    match args.format {
-        Format::Json => {
-            for performance in &performances {
-                context.report_warnings(performance, &prepared);
-            }
-            let json = if args.each {
-                PositionsCollection {
-                    animations: performances
-                        .iter()
-                        .map(|p| PositionsDocument::new(&p.animation, &avatar))
-                        .collect(),
+    let batches: Vec<&[Prepared]> = if args.each {
+        prepared.chunks(1).collect()
+    } else {
+        vec![&prepared[..]]
+    };
+    let collection = args.each && args.format == Format::Json;
+    if let (Sink::Stream(out), true) = (&mut sink, collection) {
+        out.write("{\"animations\":[")?;
+    }
+    for (k, batch) in batches.iter().enumerate() {
+        let performance = context.perform(&mut performer, batch)?;
+        if args.format != Format::Summary {
+            context.report_warnings(&performance, &prepared);
+        }
+        match &mut sink {
+            Sink::Folder(folder) => write_sign_bvh(folder, &performance, &avatar)?,
+            Sink::Stream(out) => match args.format {
+                Format::Json => {
+                    if collection && k > 0 {
+                        out.write(",")?;
+                    }
+                    let document = PositionsDocument::new(&performance.animation, &avatar);
+                    out.write(&document.to_json())?;
                 }
-                .to_json()
-            } else {
-                PositionsDocument::new(&performances[0].animation, &avatar).to_json()
-            };
-            input::write_output(&args.output, &(json + "\n"))?;
-        }
-        Format::Bvh => {
-            for performance in &performances {
-                context.report_warnings(performance, &prepared);
-            }
-            if args.each {
-                write_each_bvh(&args.output, &performances, &avatar)?;
-            } else {
-                let text = write_bvh(&performances[0].animation, &avatar.skeleton);
-                input::write_output(&args.output, &text)?;
-            }
-        }
-        Format::Summary => {
-            let mut out = String::new();
-            for performance in &performances {
-                for line in summary_lines(performance) {
-                    out.push_str(&line?);
-                    out.push('\n');
+                Format::Bvh => out.write(&write_bvh(&performance.animation, &avatar.skeleton))?,
+                Format::Summary => {
+                    for line in summary_lines(&performance) {
+                        out.write(&line?)?;
+                        out.write("\n")?;
+                    }
                 }
-            }
-            input::write_output(&args.output, &out)?;
+            },
         }
+    }
+    if let Sink::Stream(mut out) = sink {
+        if collection {
+            out.write("]}")?;
+        }
+        if args.format == Format::Json {
+            out.write("\n")?;
+        }
+        out.finish()?;
     }
     Ok(if had_errors {
         Status::InputErrors
     } else {
         Status::Success
     })
+}
+
+/// Where the performances go: OUTPUT as one stream, or (`--each --format bvh`) a folder that
+/// receives one file per sign.
+enum Sink<'a> {
+    Stream(Output),
+    Folder(&'a Path),
+}
+
+/// OUTPUT (a file, or `-` for standard output), written piece by piece. A reader that stops
+/// early (`| head`) is not an error of ours: the rest is then not written.
+struct Output {
+    name: String,
+    sink: Box<dyn Write>,
+    closed: bool,
+}
+
+impl Output {
+    fn open(name: &str) -> anyhow::Result<Output> {
+        let sink: Box<dyn Write> = if name == STDIO {
+            Box::new(std::io::stdout().lock())
+        } else {
+            let file =
+                std::fs::File::create(name).with_context(|| format!("cannot write {name}"))?;
+            Box::new(std::io::BufWriter::new(file))
+        };
+        Ok(Output {
+            name: name.to_string(),
+            sink,
+            closed: false,
+        })
+    }
+
+    fn write(&mut self, text: &str) -> anyhow::Result<()> {
+        let written = self.sink.write_all(text.as_bytes());
+        self.settle(written)
+    }
+
+    fn finish(mut self) -> anyhow::Result<()> {
+        let flushed = self.sink.flush();
+        self.settle(flushed)
+    }
+
+    fn settle(&mut self, result: std::io::Result<()>) -> anyhow::Result<()> {
+        match result {
+            _ if self.closed => Ok(()),
+            Err(error) if error.kind() == std::io::ErrorKind::BrokenPipe => {
+                self.closed = true;
+                Ok(())
+            }
+            other => other.with_context(|| format!("cannot write {}", self.name)),
+        }
+    }
 }
 
 /// The performable signs of `document`, and whether any sign had to be skipped. Skipped
@@ -383,25 +440,14 @@ fn summary_lines(performance: &Performance) -> Vec<serde_json::Result<String>> {
         .collect()
 }
 
-/// `--each --format bvh`: one `INDEX-GLOSS.bvh` per sign in the folder `output` (created if
-/// missing).
-fn write_each_bvh(
-    output: &str,
-    performances: &[Performance],
-    avatar: &Avatar,
-) -> anyhow::Result<()> {
-    let folder = Path::new(output);
-    std::fs::create_dir_all(folder).with_context(|| format!("cannot create folder {output}"))?;
-    for performance in performances {
-        let Some(sign) = performance.animation.signs.first() else {
-            continue;
-        };
-        let name = format!("{}-{}.bvh", sign.index, file_stem(&sign.gloss));
-        let path = folder.join(name);
-        std::fs::write(&path, write_bvh(&performance.animation, &avatar.skeleton))
-            .with_context(|| format!("cannot write {}", path.display()))?;
-    }
-    Ok(())
+/// `--each --format bvh`: the sign's `INDEX-GLOSS.bvh` in `folder`.
+fn write_sign_bvh(folder: &Path, performance: &Performance, avatar: &Avatar) -> anyhow::Result<()> {
+    let Some(sign) = performance.animation.signs.first() else {
+        return Ok(());
+    };
+    let path = folder.join(format!("{}-{}.bvh", sign.index, file_stem(&sign.gloss)));
+    std::fs::write(&path, write_bvh(&performance.animation, &avatar.skeleton))
+        .with_context(|| format!("cannot write {}", path.display()))
 }
 
 /// A gloss as part of a file name: letters, digits, `-` and `_` kept, anything else `_`

@@ -3,10 +3,11 @@
 //! contract in docs/cli.md); [`bvh`] is a Biovision hierarchy of the avatar's skeleton with
 //! its joint rotations per frame, for Blender, MotionBuilder and retargeters. Both read an
 //! [`Animation`](crate::synth::Animation) and its [`Avatar`](crate::avatar::Avatar) and
-//! nothing else, so the editor exports exactly what the command line writes.
+//! nothing else, so the editor exports exactly what the command line writes. (`animate --each`
+//! writes `{"animations": [...]}` around one document per sign, streamed as they are made.)
 
 pub mod bvh;
 pub mod positions;
 
 pub use bvh::{BVH_UNITS_PER_METRE, write_bvh};
-pub use positions::{PositionsCollection, PositionsDocument, PositionsFrame, SignSpan};
+pub use positions::{PositionsDocument, PositionsFrame, SignSpan};

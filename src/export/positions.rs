@@ -56,14 +56,6 @@ pub struct PositionsDocument {
     pub frames: Vec<PositionsFrame>,
 }
 
-/// Several animations in one document (`signloom animate --each`): one per sign, each from
-/// the rest pose with its own time axis.
-#[derive(Clone, Debug, PartialEq, Serialize)]
-pub struct PositionsCollection {
-    /// One document per animation.
-    pub animations: Vec<PositionsDocument>,
-}
-
 impl PositionsDocument {
     /// The positions of `animation` on `avatar` (the avatar it was performed on), from the
     /// avatar's own forward kinematics.
@@ -122,13 +114,6 @@ impl PositionsDocument {
     }
 
     /// The document as compact JSON (one line).
-    pub fn to_json(&self) -> String {
-        serde_json::to_string(self).expect("a document of numbers and strings serialises")
-    }
-}
-
-impl PositionsCollection {
-    /// The collection as compact JSON (one line).
     pub fn to_json(&self) -> String {
         serde_json::to_string(self).expect("a document of numbers and strings serialises")
     }

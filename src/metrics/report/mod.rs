@@ -146,74 +146,19 @@ pub fn report(animation: &Animation, avatar: &Avatar) -> Result<MetricsReport, R
         })
         .collect();
 
-    let mut wrists: [Vec<Vec3>; 2] = [
-        Vec::with_capacity(frame_count),
-        Vec::with_capacity(frame_count),
-    ];
-    let mut depths = vec![vec![0.0_f32; frame_count]; BodyPair::ALL.len()];
-    let limited: Vec<JointId> = (0..skeleton.joints().len())
-        .map(JointId)
-        .filter(|&id| !skeleton.get(id).limits.free)
-        .collect();
-    let mut excess = vec![vec![0.0_f32; frame_count]; limited.len()];
-    for (frame, pose) in animation.frames().iter().enumerate() {
-        skeleton.forward_kinematics_into(pose, &mut world);
-        let t = animation.frame_time(frame);
-        for (k, hand) in hands.iter().enumerate() {
-            wrists[k].push(world.positions[hand.wrist.0]);
-        }
-        let body = proxies.pose(&world);
-        let in_contact = Side::BOTH.map(|side| (side, in_scripted_contact(&targets, side, t)));
-        for (k, pair) in BodyPair::ALL.iter().enumerate() {
-            let excused = in_contact
-                .iter()
-                .any(|&(side, contact)| contact && pair.involves_hand(side));
-            depths[k][frame] = if excused { 0.0 } else { pair.depth(&body) };
-        }
-        for (k, &id) in limited.iter().enumerate() {
-            excess[k][frame] = skeleton.get(id).limits.excess(pose.rotation(id));
-        }
-    }
-
-    let slots = sign_slots(animation);
-    let mut limits = Vec::new();
-    let mut penetrations = Vec::new();
-    for slot in &slots {
-        for (k, &id) in limited.iter().enumerate() {
-            if let Some(peak) = peak(
-                &excess[k],
-                slot.frames.clone(),
-                animation,
-                LIMIT_COUNT_THRESHOLD,
-            ) {
-                limits.push(LimitExcess {
-                    sign: slot.index,
-                    joint: id,
-                    joint_name: skeleton.get(id).name,
-                    peak,
-                });
-            }
-        }
-        for (k, &pair) in BodyPair::ALL.iter().enumerate() {
-            if let Some(peak) = peak(
-                &depths[k],
-                slot.frames.clone(),
-                animation,
-                PENETRATION_TOLERANCE,
-            ) {
-                penetrations.push(Penetration {
-                    sign: slot.index,
-                    pair,
-                    peak,
-                });
-            }
-        }
-    }
+    let series = FrameSeries::measure(animation, avatar, &proxies, &hands, &targets);
+    let (limits, penetrations) = peaks_per_sign(animation, avatar, &series);
 
     let span_path = |side: Side, start: f32, end: f32| {
         let first = animation.nearest_frame(start);
         let frames = first..animation.nearest_frame(end).max(first) + 1;
-        smoothness(side, start, end, &wrists[side_slot(side)][frames], dt)
+        smoothness(
+            side,
+            start,
+            end,
+            &series.wrists[side_slot(side)][frames],
+            dt,
+        )
     };
     let mut movements = Vec::new();
     for sign in &animation.signs {
@@ -269,6 +214,111 @@ pub fn report(animation: &Animation, avatar: &Avatar) -> Result<MetricsReport, R
         limits,
         penetrations,
     })
+}
+
+/// What is measured on every frame: each wrist's position, each body pair's overlap (zero
+/// where a notated contact excuses it) and each limited joint's excess.
+struct FrameSeries {
+    wrists: [Vec<Vec3>; 2],
+    /// By [`BodyPair::ALL`] index, then frame.
+    depths: Vec<Vec<f32>>,
+    /// The joints that have limits (all but the free root), and their excess by frame.
+    limited: Vec<JointId>,
+    excess: Vec<Vec<f32>>,
+}
+
+impl FrameSeries {
+    fn measure(
+        animation: &Animation,
+        avatar: &Avatar,
+        proxies: &BodyProxies,
+        hands: &[HandReference; 2],
+        targets: &[TargetMetrics],
+    ) -> FrameSeries {
+        let skeleton = &avatar.skeleton;
+        let frame_count = animation.frames().len();
+        let limited: Vec<JointId> = (0..skeleton.joints().len())
+            .map(JointId)
+            .filter(|&id| !skeleton.get(id).limits.free)
+            .collect();
+        let mut series = FrameSeries {
+            wrists: [
+                Vec::with_capacity(frame_count),
+                Vec::with_capacity(frame_count),
+            ],
+            depths: vec![vec![0.0; frame_count]; BodyPair::ALL.len()],
+            excess: vec![vec![0.0; frame_count]; limited.len()],
+            limited,
+        };
+        let mut world = WorldPose {
+            orientations: Vec::new(),
+            positions: Vec::new(),
+            end_sites: Vec::new(),
+        };
+        for (frame, pose) in animation.frames().iter().enumerate() {
+            skeleton.forward_kinematics_into(pose, &mut world);
+            let t = animation.frame_time(frame);
+            for (k, hand) in hands.iter().enumerate() {
+                series.wrists[k].push(world.positions[hand.wrist.0]);
+            }
+            let body = proxies.pose(&world);
+            let in_contact = Side::BOTH.map(|side| (side, in_scripted_contact(targets, side, t)));
+            for (k, pair) in BodyPair::ALL.iter().enumerate() {
+                let excused = in_contact
+                    .iter()
+                    .any(|&(side, contact)| contact && pair.involves_hand(side));
+                series.depths[k][frame] = if excused { 0.0 } else { pair.depth(&body) };
+            }
+            for (k, &id) in series.limited.iter().enumerate() {
+                series.excess[k][frame] = skeleton.get(id).limits.excess(pose.rotation(id));
+            }
+        }
+        series
+    }
+}
+
+/// The joint-limit and penetration peaks of every sign's frames.
+fn peaks_per_sign(
+    animation: &Animation,
+    avatar: &Avatar,
+    series: &FrameSeries,
+) -> (Vec<LimitExcess>, Vec<Penetration>) {
+    let mut limits = Vec::new();
+    let mut penetrations = Vec::new();
+    for slot in sign_slots(animation) {
+        for (k, &id) in series.limited.iter().enumerate() {
+            let found = peak(
+                &series.excess[k],
+                slot.frames.clone(),
+                animation,
+                LIMIT_COUNT_THRESHOLD,
+            );
+            if let Some(peak) = found {
+                limits.push(LimitExcess {
+                    sign: slot.index,
+                    joint: id,
+                    joint_name: avatar.skeleton.get(id).name,
+                    peak,
+                });
+            }
+        }
+        for (k, &pair) in BodyPair::ALL.iter().enumerate() {
+            let found = peak(
+                &series.depths[k],
+                slot.frames.clone(),
+                animation,
+                PENETRATION_TOLERANCE,
+            );
+            if let Some(peak) = found {
+                penetrations.push(Penetration {
+                    sign: slot.index,
+                    pair,
+                    peak,
+                });
+            }
+        }
+    }
+    (limits, penetrations)
 }
 
 fn hand_reference(avatar: &Avatar, side: Side) -> Result<HandReference, RigError> {
