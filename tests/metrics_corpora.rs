@@ -122,6 +122,7 @@ struct Collected {
     palm_deg: Vec<f32>,
     finger_deg: Vec<f32>,
     ldlj: Vec<f32>,
+    movement_ldlj: Vec<f32>,
     duration_s: Vec<f32>,
     synthesis: BTreeMap<&'static str, usize>,
     checks: BTreeMap<&'static str, usize>,
@@ -146,6 +147,7 @@ fn run(avatar: &Avatar, signs: &[(String, SignInput)]) -> Collected {
         palm_deg: Vec::new(),
         finger_deg: Vec::new(),
         ldlj: Vec::new(),
+        movement_ldlj: Vec::new(),
         duration_s: Vec::new(),
         synthesis: BTreeMap::new(),
         checks: BTreeMap::new(),
@@ -181,6 +183,8 @@ fn run(avatar: &Avatar, signs: &[(String, SignInput)]) -> Collected {
         }
         out.penetration_mm.push(metrics.worst.penetration * 1e3);
         out.limit_deg.push(metrics.worst.limit_excess.to_degrees());
+        out.movement_ldlj
+            .extend(metrics.movements.iter().filter_map(|m| m.ldlj));
         for s in &metrics.signs {
             out.duration_s.push(s.duration);
             out.ldlj.extend(s.smoothness.iter().filter_map(|m| m.ldlj));
@@ -254,6 +258,14 @@ fn print_table(corpus: &str, c: &Collected) {
     println!(
         "{}",
         row("LDLJ, wrist, per sign and hand", "", c.ldlj.clone())
+    );
+    println!(
+        "{}",
+        row(
+            "LDLJ, wrist, per movement (target to target)",
+            "",
+            c.movement_ldlj.clone()
+        )
     );
     println!("{}", row("sign duration", "s", c.duration_s.clone()));
     let kinds = [
