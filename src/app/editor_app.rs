@@ -6,6 +6,7 @@
 //! the bottom; the centre shows the symbol explanation and the sign's structure (the 3D preview
 //! takes it over when the renderer lands).
 
+use super::avatar_state::CurrentAvatar;
 use super::fonts;
 use super::palette::Palette;
 use super::panels::lexicon::{LexiconAction, LexiconPanel};
@@ -74,6 +75,8 @@ pub struct EditorApp {
     /// The manual elements highlighted in the SiGML tree last frame (to scroll when it moves).
     tree_highlight: std::ops::Range<usize>,
     pub(super) lexicon: LexiconPanel,
+    /// The avatar the preview performs on and the sites panel calibrates.
+    pub(super) avatar: CurrentAvatar,
 }
 
 impl EditorApp {
@@ -95,6 +98,7 @@ impl EditorApp {
             title: String::new(),
             tree_highlight: 0..0,
             lexicon: LexiconPanel::default(),
+            avatar: CurrentAvatar::default(),
         }
     }
 
@@ -177,6 +181,16 @@ impl EditorApp {
                 is_error: true,
             },
         });
+    }
+
+    /// The current avatar (what the preview synthesizes with and the sites panel edits).
+    pub fn current_avatar(&self) -> &CurrentAvatar {
+        &self.avatar
+    }
+
+    /// The current avatar, to edit or switch it.
+    pub fn current_avatar_mut(&mut self) -> &mut CurrentAvatar {
+        &mut self.avatar
     }
 
     /// The signs being edited.

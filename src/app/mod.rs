@@ -4,6 +4,7 @@
 //! eframe application that lays the panels out and routes their actions into edits.
 
 pub mod analysis;
+pub mod avatar_state;
 pub mod completion;
 pub mod document;
 pub mod editor_app;
@@ -15,6 +16,7 @@ pub mod panels;
 pub mod selection;
 pub mod session;
 
+pub use avatar_state::{AvatarEditError, CurrentAvatar};
 pub use document::SignDocument;
 pub use editor_app::{EditorApp, EditorOptions};
 pub use session::Session;

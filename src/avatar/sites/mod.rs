@@ -103,6 +103,12 @@ impl SiteTable {
         self.sites.iter().find(|s| s.name == name)
     }
 
+    /// The site called `name`, to calibrate it (the editor's sites panel). The caller keeps
+    /// it loadable: an offset within [`crate::avatar::MAX_SITE_OFFSET`], a unit normal.
+    pub fn get_mut(&mut self, name: &str) -> Option<&mut Site> {
+        self.sites.iter_mut().find(|s| s.name == name)
+    }
+
     /// All sites.
     pub fn iter(&self) -> impl Iterator<Item = &Site> {
         self.sites.iter()
