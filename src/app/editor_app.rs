@@ -12,9 +12,11 @@ use super::palette::Palette;
 use super::panels::lexicon::{LexiconAction, LexiconPanel};
 use super::panels::notation_field::{self, NameEntry};
 use super::panels::signs::SignsAction;
+use super::panels::sites::SitesPanel;
 use super::panels::{self, ERROR_COLOR};
 use super::selection::Selection;
 use super::session::Session;
+use crate::avatar::AvatarLibrary;
 use crate::notation::{Diagnostic, Severity, names};
 use egui::{Id, Key, KeyboardShortcut, Modifiers};
 use std::path::PathBuf;
@@ -38,6 +40,8 @@ pub(super) struct StatusMessage {
 pub(super) enum PendingDiscard {
     Open(PathBuf),
     NewFile,
+    /// Switch to another avatar, discarding unsaved avatar edits.
+    SwitchAvatar(crate::avatar::AvatarSource),
     Quit,
 }
 
@@ -56,6 +60,9 @@ const PALETTE_PANEL_WIDTH: f32 = 340.0;
 /// Width the signs and SiGML panel opens at: room for a `hamgestural_sign` line with its
 /// gloss and for attribute lists such as `extfidir="u" palmor="l"`.
 const SIGNS_PANEL_WIDTH: f32 = 300.0;
+/// Width the sites panel opens at: a site name, its joint, and an offset row of a value and
+/// four nudge buttons.
+const SITES_PANEL_WIDTH: f32 = 290.0;
 /// Height the problems list opens at: about five rows.
 const PROBLEMS_PANEL_HEIGHT: f32 = 120.0;
 
@@ -77,6 +84,9 @@ pub struct EditorApp {
     pub(super) lexicon: LexiconPanel,
     /// The avatar the preview performs on and the sites panel calibrates.
     pub(super) avatar: CurrentAvatar,
+    /// Where avatar names are looked up (the picker's list).
+    pub(super) avatar_library: AvatarLibrary,
+    pub(super) sites: SitesPanel,
 }
 
 impl EditorApp {
@@ -99,6 +109,8 @@ impl EditorApp {
             tree_highlight: 0..0,
             lexicon: LexiconPanel::default(),
             avatar: CurrentAvatar::default(),
+            avatar_library: AvatarLibrary::default(),
+            sites: SitesPanel::default(),
         }
     }
 
@@ -211,8 +223,19 @@ impl EditorApp {
                 || id == panels::palette::search_id()
                 || id == panels::lexicon::search_id()
                 || id == panels::lexicon::rename_id()
+                || id == panels::sites::search_id()
         });
-        if !text_box_focused {
+        if self.sites.is_active(ctx) {
+            let redo = ctx
+                .input_mut(|i| i.consume_shortcut(&REDO) || i.consume_shortcut(&REDO_ALTERNATIVE));
+            let undo = !redo && ctx.input_mut(|i| i.consume_shortcut(&UNDO));
+            if redo {
+                self.avatar.redo();
+            }
+            if undo {
+                self.avatar.undo();
+            }
+        } else if !text_box_focused {
             let redo = ctx
                 .input_mut(|i| i.consume_shortcut(&REDO) || i.consume_shortcut(&REDO_ALTERNATIVE));
             let undo = !redo && ctx.input_mut(|i| i.consume_shortcut(&UNDO));
@@ -330,6 +353,7 @@ impl EditorApp {
                     self.session.add_sign();
                 }
             });
+            self.avatar_menu(ui);
             ui.separator();
             self.status_line(ui);
         });
@@ -436,6 +460,12 @@ impl EditorApp {
         }
     }
 
+    fn draw_sites_panel(&mut self, ui: &mut egui::Ui) {
+        if let Some(action) = self.sites.show(ui, &mut self.avatar, &self.avatar_library) {
+            self.handle_sites_action(action);
+        }
+    }
+
     fn problems_panel(&mut self, ui: &mut egui::Ui) {
         ui.heading("Problems");
         panels::lexicon::show_problems(ui, self.lexicon.problems());
@@ -510,6 +540,12 @@ impl eframe::App for EditorApp {
             .resizable(true)
             .default_size(SIGNS_PANEL_WIDTH)
             .show(ui, |ui| self.signs_panel(ui));
+        if self.sites.is_shown() {
+            egui::Panel::right("sites")
+                .resizable(true)
+                .default_size(SITES_PANEL_WIDTH)
+                .show(ui, |ui| self.draw_sites_panel(ui));
+        }
         egui::CentralPanel::default().show(ui, |ui| self.central_panel(ui, hovered));
 
         self.confirm_discard(&ctx);

@@ -113,10 +113,20 @@ impl EditorApp {
 
     /// Does `action` at once if nothing is unsaved, else asks first.
     pub(super) fn request_discard(&mut self, action: PendingDiscard) {
-        if self.session.is_modified() {
+        if self.would_discard(&action) {
             self.pending_discard = Some(action);
         } else {
             self.discard_and(action);
+        }
+    }
+
+    /// True when `action` would lose unsaved work: the signs for opening or a new file, the
+    /// avatar's calibration for switching avatars, either for quitting.
+    fn would_discard(&self, action: &PendingDiscard) -> bool {
+        match action {
+            PendingDiscard::Open(_) | PendingDiscard::NewFile => self.session.is_modified(),
+            PendingDiscard::SwitchAvatar(_) => self.avatar.is_modified(),
+            PendingDiscard::Quit => self.session.is_modified() || self.avatar.is_modified(),
         }
     }
 
@@ -128,6 +138,7 @@ impl EditorApp {
                 self.lexicon.stop_editing();
                 self.status = None;
             }
+            PendingDiscard::SwitchAvatar(source) => self.switch_avatar(source),
             PendingDiscard::Quit => {
                 self.close_confirmed = true;
             }
@@ -137,7 +148,7 @@ impl EditorApp {
     /// A close request with unsaved changes is held back until the user confirms.
     pub(super) fn handle_close_request(&mut self, ctx: &egui::Context) {
         if ctx.input(|i| i.viewport().close_requested())
-            && self.session.is_modified()
+            && self.would_discard(&PendingDiscard::Quit)
             && !self.close_confirmed
         {
             ctx.send_viewport_cmd(egui::ViewportCommand::CancelClose);
@@ -157,7 +168,21 @@ impl EditorApp {
             PendingDiscard::NewFile => {
                 "Start a new file and discard the unsaved changes?".to_owned()
             }
-            PendingDiscard::Quit => "Quit and discard the unsaved changes?".to_owned(),
+            PendingDiscard::SwitchAvatar(source) => format!(
+                "Switch to avatar {source} and discard the unsaved site edits of {}?",
+                self.avatar.avatar().name
+            ),
+            PendingDiscard::Quit => match (self.session.is_modified(), self.avatar.is_modified()) {
+                (true, true) => format!(
+                    "Quit and discard the unsaved changes to the signs and the site edits of avatar {}?",
+                    self.avatar.avatar().name
+                ),
+                (false, true) => format!(
+                    "Quit and discard the unsaved site edits of avatar {}?",
+                    self.avatar.avatar().name
+                ),
+                _ => "Quit and discard the unsaved changes?".to_owned(),
+            },
         };
         let mut decision = None;
         egui::Modal::new(egui::Id::unique("signloom.discard")).show(ctx, |ui| {

@@ -4,6 +4,7 @@
 //! eframe application that lays the panels out and routes their actions into edits.
 
 pub mod analysis;
+mod avatar_actions;
 pub mod avatar_state;
 pub mod completion;
 pub mod document;
@@ -15,6 +16,7 @@ pub mod palette;
 pub mod panels;
 pub mod selection;
 pub mod session;
+pub mod site_list;
 
 pub use avatar_state::{AvatarEditError, CurrentAvatar};
 pub use document::SignDocument;
@@ -45,7 +47,8 @@ pub fn run(
         "signloom",
         native,
         Box::new(move |cc| {
-            let app = EditorApp::new(&cc.egui_ctx, session, options);
+            let app = EditorApp::new(&cc.egui_ctx, session, options)
+                .with_avatar_library(crate::avatar::AvatarLibrary::standard());
             Ok(Box::new(match lexicon {
                 Some(opened) => app.with_lexicon(opened),
                 None => app,

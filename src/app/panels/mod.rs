@@ -1,12 +1,14 @@
 //! The editor's panels, one file each, and what they share: severity colours, the symbol
 //! tooltip and the drag-and-drop payload of the palette.
 
+pub mod avatar_picker;
 pub mod lexicon;
 pub mod notation_field;
 pub mod palette;
 pub mod problems;
 pub mod sigml_tree;
 pub mod signs;
+pub mod sites;
 pub mod structure;
 
 use crate::app::fonts::{hamnosys_font, invisible_symbol_label};

@@ -1,0 +1,415 @@
+//! The sites panel: calibrate the current avatar's significant sites. The avatar picker on
+//! top; the sites listed in groups with a search by name or parent joint; the selected site
+//! (highlighted in the preview) edited numerically — parent joint, offset in mm with nudge
+//! buttons, outward normal; undo/redo, revert of the site or the avatar, save and save as a
+//! new avatar. Every edit goes through [`CurrentAvatar`], so the preview re-synthesizes at
+//! once.
+
+use super::ERROR_COLOR;
+use super::avatar_picker::{self, AvatarPick};
+use crate::app::avatar_state::CurrentAvatar;
+use crate::app::site_list::{self, SiteGroup};
+use crate::avatar::{AvatarLibrary, JointId};
+use egui::{Id, RichText, Ui};
+use glam::Vec3;
+
+/// Millimetres per metre: offsets are stored in metres and edited in millimetres.
+const MM_PER_M: f32 = 1000.0;
+/// The nudge steps (mm): 1 mm is about the smallest correction one sees on the body at the
+/// preview's scale, 5 mm is a finger's half-breadth, for coarse moves.
+pub const NUDGE_STEPS_MM: [f32; 2] = [1.0, 5.0];
+/// Drag speed of the offset fields: 0.1 mm per pointer pixel, the files' precision.
+const OFFSET_DRAG_SPEED: f64 = 0.1;
+/// Drag speed of the normal's components per pointer pixel.
+const NORMAL_DRAG_SPEED: f64 = 0.005;
+/// The sites list never shrinks below this (about six rows), however tall the editor below.
+const MIN_LIST_HEIGHT: f32 = 120.0;
+/// Height of the parent joint combo's list: about fifteen of the 59 joints.
+const JOINT_LIST_HEIGHT: f32 = 300.0;
+/// Width of an offset field: "-123.4 mm", so the nudge buttons line up.
+const OFFSET_FIELD_WIDTH: f32 = 76.0;
+/// Axis names in offset and normal rows.
+const AXES: [&str; 3] = ["x", "y", "z"];
+
+/// What the panel asks the editor to do (dialogs and questions live in the editor).
+#[derive(Clone, Debug, PartialEq, Eq)]
+pub enum SitesAction {
+    /// Switch to another avatar.
+    Pick(AvatarPick),
+    /// Write the avatar back to its file.
+    Save,
+    /// Ask for a file and write the avatar there as a new avatar.
+    SaveAsNew,
+}
+
+/// The sites panel's own state (what is selected lives in [`CurrentAvatar`]).
+#[derive(Debug, Default)]
+pub struct SitesPanel {
+    shown: bool,
+    query: String,
+    /// Why the last edit or load was refused, shown in red until the next success.
+    problem: Option<String>,
+    /// The panel's area last frame, to route Ctrl+Z here after a click in it.
+    rect: Option<egui::Rect>,
+    /// True from a click in the panel until a click elsewhere.
+    active: bool,
+    /// Height of what is drawn below the list last frame, so the list takes the rest.
+    below_list: f32,
+}
+
+/// The search box's id.
+pub fn search_id() -> Id {
+    Id::unique("signloom.sites.search")
+}
+
+impl SitesPanel {
+    /// True when the panel is open.
+    pub fn is_shown(&self) -> bool {
+        self.shown
+    }
+
+    /// Opens or closes the panel.
+    pub fn set_shown(&mut self, shown: bool) {
+        self.shown = shown;
+        self.active &= shown;
+    }
+
+    /// The problem shown in red (a refused edit, a file that failed to load).
+    pub fn problem(&self) -> Option<&str> {
+        self.problem.as_deref()
+    }
+
+    /// Shows `problem` in the panel (or clears it).
+    pub fn set_problem(&mut self, problem: Option<String>) {
+        self.problem = problem;
+    }
+
+    /// True when the user's last click was in the panel: undo and redo go to site edits.
+    pub fn is_active(&self, ctx: &egui::Context) -> bool {
+        if let Some(rect) = self.rect
+            && let Some(pressed) = ctx.input(|i| {
+                i.pointer
+                    .any_pressed()
+                    .then(|| i.pointer.interact_pos())
+                    .flatten()
+            })
+        {
+            return self.shown && rect.contains(pressed);
+        }
+        self.shown && self.active
+    }
+
+    /// Draws the panel.
+    pub fn show(
+        &mut self,
+        ui: &mut Ui,
+        current: &mut CurrentAvatar,
+        library: &AvatarLibrary,
+    ) -> Option<SitesAction> {
+        self.active = self.is_active(ui.ctx());
+        self.rect = Some(ui.max_rect());
+        let mut action = avatar_picker::show(ui, current, library).map(SitesAction::Pick);
+        if !current.warnings().is_empty() {
+            egui::CollapsingHeader::new(format!("{} loading warnings", current.warnings().len()))
+                .id_salt("signloom.sites.warnings")
+                .show(ui, |ui| {
+                    for warning in current.warnings() {
+                        ui.label(warning.to_string());
+                    }
+                });
+        }
+        if let Some(problem) = &self.problem {
+            ui.colored_label(ERROR_COLOR, problem);
+        }
+        ui.separator();
+        ui.heading("Sites");
+        self.search(ui, current);
+        self.list(ui, current);
+        let below_top = ui.cursor().top();
+        ui.separator();
+        if let Some(name) = current.highlighted_site().map(str::to_owned) {
+            self.site_editor(ui, current, &name);
+            ui.separator();
+        }
+        if let Some(file_action) = self.avatar_buttons(ui, current) {
+            action = Some(file_action);
+        }
+        self.below_list = ui.cursor().top() - below_top;
+        action
+    }
+
+    fn search(&mut self, ui: &mut Ui, current: &CurrentAvatar) {
+        ui.horizontal(|ui| {
+            let label = ui.label("Find site");
+            ui.add(
+                egui::TextEdit::singleline(&mut self.query)
+                    .id(search_id())
+                    .hint_text("site or joint, e.g. nose, r_digit2")
+                    .desired_width(f32::INFINITY),
+            )
+            .labelled_by(label.id);
+        });
+        ui.weak(format!(
+            "{} sites on {}",
+            current.avatar().sites.len(),
+            current.avatar().name
+        ));
+    }
+
+    fn list(&mut self, ui: &mut Ui, current: &mut CurrentAvatar) {
+        let highlighted = current.highlighted_site().map(str::to_owned);
+        let searching = !self.query.trim().is_empty();
+        let mut clicked = None;
+        let height = (ui.available_height() - self.below_list).max(MIN_LIST_HEIGHT);
+        egui::ScrollArea::vertical()
+            .id_salt("signloom.sites.list")
+            .max_height(height)
+            .auto_shrink([false, true])
+            .show(ui, |ui| {
+                let groups = site_list::grouped(current.avatar(), &self.query);
+                if groups.is_empty() {
+                    ui.weak("no site or joint matches");
+                }
+                for (group, sites) in groups {
+                    let holds_selection = highlighted
+                        .as_deref()
+                        .is_some_and(|name| SiteGroup::of(name) == group);
+                    egui::CollapsingHeader::new(format!("{} ({})", group.title(), sites.len()))
+                        .id_salt(("signloom.sites.group", group))
+                        .open(searching.then_some(true))
+                        .default_open(holds_selection)
+                        .show(ui, |ui| {
+                            for site in sites {
+                                let selected = highlighted.as_deref() == Some(site.name.as_str());
+                                let modified = current.is_site_modified(&site.name);
+                                let text = if modified {
+                                    RichText::new(format!("{} *", site.name)).strong()
+                                } else {
+                                    RichText::new(&site.name)
+                                };
+                                let joint = current.avatar().skeleton.get(site.parent).name;
+                                let response = ui
+                                    .selectable_label(selected, text)
+                                    .on_hover_text(format!("on joint {joint}"));
+                                if response.clicked() {
+                                    clicked = Some(site.name.clone());
+                                }
+                            }
+                        });
+                }
+            });
+        if let Some(name) = clicked {
+            current.highlight(Some(&name));
+        }
+    }
+
+    fn site_editor(&mut self, ui: &mut Ui, current: &mut CurrentAvatar, name: &str) {
+        let Some(site) = current.site(name).cloned() else {
+            return;
+        };
+        ui.horizontal(|ui| {
+            ui.strong(format!("Site {name}"));
+            if current.is_site_modified(name) {
+                ui.weak("(modified)");
+            }
+        });
+        let skeleton = &current.avatar().skeleton;
+        let rest = site.rest_position(skeleton) * MM_PER_M;
+        ui.weak(format!(
+            "at rest: {:.1}, {:.1}, {:.1} mm (+x = the avatar's left, +y up, +z forward)",
+            rest.x, rest.y, rest.z
+        ));
+        let mut result = Ok(());
+        let parent_name = skeleton.get(site.parent).name;
+        let mut new_parent = None;
+        ui.horizontal(|ui| {
+            let label = ui.label("Parent joint");
+            egui::ComboBox::from_id_salt("signloom.sites.parent")
+                .selected_text(parent_name)
+                .height(JOINT_LIST_HEIGHT)
+                .show_ui(ui, |ui| {
+                    for (index, joint) in skeleton.joints().iter().enumerate() {
+                        if ui
+                            .selectable_label(index == site.parent.0, joint.name)
+                            .clicked()
+                            && index != site.parent.0
+                        {
+                            new_parent = Some(JointId(index));
+                        }
+                    }
+                })
+                .response
+                .labelled_by(label.id)
+                .on_hover_text("the offset is re-expressed so that the site does not move");
+        });
+        if let Some(parent) = new_parent {
+            current.seal_edits();
+            result = current.set_site_parent(name, parent);
+            current.seal_edits();
+        }
+
+        ui.label(format!("Offset from {parent_name} (mm)"));
+        let mut offset_mm = site.offset * MM_PER_M;
+        let mut offset_changed = false;
+        let mut drag_ended = false;
+        let mut nudge = None;
+        for (axis, axis_name) in AXES.iter().enumerate() {
+            ui.horizontal(|ui| {
+                ui.label(*axis_name);
+                let response = ui
+                    .add_sized(
+                        value_size(ui, OFFSET_FIELD_WIDTH),
+                        egui::DragValue::new(&mut offset_mm[axis])
+                            .speed(OFFSET_DRAG_SPEED)
+                            .fixed_decimals(1)
+                            .suffix(" mm"),
+                    )
+                    .accessible_name(format!("offset {axis_name} (mm)"));
+                offset_changed |= response.changed();
+                drag_ended |= response.drag_stopped() || response.lost_focus();
+                for step in NUDGE_STEPS_MM.iter().rev() {
+                    nudge = nudge.or(nudge_button(ui, axis, axis_name, -step));
+                }
+                for step in NUDGE_STEPS_MM {
+                    nudge = nudge.or(nudge_button(ui, axis, axis_name, step));
+                }
+            });
+        }
+        if offset_changed && result.is_ok() {
+            result = current.set_site_offset(name, offset_mm / MM_PER_M);
+        }
+        if let Some(delta) = nudge
+            && result.is_ok()
+        {
+            current.seal_edits();
+            result = current.nudge_site(name, delta / MM_PER_M);
+            current.seal_edits();
+        }
+
+        ui.label("Outward normal (unit length)");
+        let mut normal = site.normal;
+        let mut normal_changed = false;
+        ui.horizontal(|ui| {
+            for (axis, axis_name) in AXES.iter().enumerate() {
+                ui.label(*axis_name);
+                let response = ui
+                    .add(
+                        egui::DragValue::new(&mut normal[axis])
+                            .speed(NORMAL_DRAG_SPEED)
+                            .range(-1.0..=1.0)
+                            .fixed_decimals(3),
+                    )
+                    .accessible_name(format!("normal {axis_name}"));
+                normal_changed |= response.changed();
+                drag_ended |= response.drag_stopped() || response.lost_focus();
+            }
+        });
+        if normal_changed && result.is_ok() {
+            result = current.set_site_normal(name, normal);
+        }
+        if drag_ended {
+            current.seal_edits();
+        }
+        ui.horizontal(|ui| {
+            if ui
+                .add_enabled(
+                    current.is_site_modified(name),
+                    egui::Button::new("Revert site"),
+                )
+                .on_hover_text("back to the saved avatar's site")
+                .clicked()
+                && result.is_ok()
+            {
+                result = current.revert_site(name);
+            }
+            if ui.button("Deselect").clicked() {
+                current.highlight(None);
+            }
+        });
+        match result {
+            Ok(())
+                if offset_changed || normal_changed || nudge.is_some() || new_parent.is_some() =>
+            {
+                self.problem = None;
+            }
+            Ok(()) => {}
+            Err(error) => self.problem = Some(error.to_string()),
+        }
+    }
+
+    fn avatar_buttons(&mut self, ui: &mut Ui, current: &mut CurrentAvatar) -> Option<SitesAction> {
+        let mut action = None;
+        ui.horizontal_wrapped(|ui| {
+            if ui
+                .add_enabled(current.can_undo(), egui::Button::new("Undo"))
+                .on_hover_text("undo the last site edit (Ctrl+Z after a click in this panel)")
+                .clicked()
+            {
+                current.undo();
+            }
+            if ui
+                .add_enabled(current.can_redo(), egui::Button::new("Redo"))
+                .on_hover_text("redo the site edit undone (Ctrl+Shift+Z after a click in this panel)")
+                .clicked()
+            {
+                current.redo();
+            }
+            if ui
+                .add_enabled(current.is_modified(), egui::Button::new("Revert avatar"))
+                .on_hover_text("every site back as last saved (undoable)")
+                .clicked()
+            {
+                current.revert();
+            }
+            ui.end_row();
+            let save_hint = if current.can_save_in_place() {
+                format!("write {} (atomically)", current.source())
+            } else {
+                "a built-in avatar cannot be overwritten: save as a new avatar".to_owned()
+            };
+            if ui
+                .add_enabled(
+                    current.is_modified() && current.can_save_in_place(),
+                    egui::Button::new("Save avatar"),
+                )
+                .on_hover_text(save_hint.as_str())
+                .on_disabled_hover_text(save_hint.as_str())
+                .clicked()
+            {
+                action = Some(SitesAction::Save);
+            }
+            if ui
+                .button("Save as new avatar…")
+                .on_hover_text("write every site to a new avatar file")
+                .clicked()
+            {
+                action = Some(SitesAction::SaveAsNew);
+            }
+        });
+        action
+    }
+}
+
+/// A value field's size: `width` wide, as tall as a button.
+fn value_size(ui: &Ui, width: f32) -> egui::Vec2 {
+    egui::vec2(width, ui.spacing().interact_size.y)
+}
+
+/// One nudge button ("+1", "−5"); returns the move (mm, along `axis`) when clicked.
+fn nudge_button(ui: &mut Ui, axis: usize, axis_name: &str, step_mm: f32) -> Option<Vec3> {
+    let text = if step_mm < 0.0 {
+        format!("−{}", -step_mm)
+    } else {
+        format!("+{step_mm}")
+    };
+    let clicked = ui
+        .small_button(text.as_str())
+        .on_hover_text(format!("move the site {text} mm along {axis_name}"))
+        .accessible_name(format!("nudge {axis_name} {text} mm"))
+        .clicked();
+    clicked.then(|| {
+        let mut delta = Vec3::ZERO;
+        delta[axis] = step_mm;
+        delta
+    })
+}

@@ -1,0 +1,282 @@
+//! Interaction tests of site calibration in the editor, driven through egui_kittest on the
+//! built-in avatars: pick an avatar, find and select a site (the preview's highlight), edit and
+//! nudge it, undo, revert, save as a new avatar, and the unsaved-edits question.
+
+use egui::{Key, Modifiers, ViewportEvent, ViewportId};
+use egui_kittest::Harness;
+use egui_kittest::kittest::{NodeT, Queryable};
+use glam::Vec3;
+use signloom::app::{EditorApp, EditorOptions, Session, WINDOW_SIZE};
+use signloom::avatar::{self, AvatarLibrary, AvatarSource};
+
+/// The editor with the sites panel open and only the built-in avatars in its library.
+fn editor() -> Harness<'static, EditorApp> {
+    let mut harness = Harness::builder()
+        .with_size(WINDOW_SIZE)
+        .build_eframe(|cc| {
+            let mut app = EditorApp::new(&cc.egui_ctx, Session::new(), EditorOptions::default())
+                .with_avatar_library(AvatarLibrary::default());
+            app.show_sites_panel(true);
+            app
+        });
+    harness.run();
+    harness
+}
+
+/// Clicks the widget labelled `label`, taking the pointer away first so that the tooltip of
+/// the previously clicked button (the nudge buttons have one) is gone and does not catch the
+/// click.
+fn click(harness: &mut Harness<'_, EditorApp>, label: &str) {
+    harness.remove_cursor();
+    harness.run();
+    harness.get_by_label(label).click();
+    harness.run();
+}
+
+/// Finds `site` with the panel's search and selects it in the list.
+fn select_site(harness: &mut Harness<'_, EditorApp>, site: &str) {
+    click(harness, "Find site");
+    harness.get_by_label("Find site").type_text(site);
+    harness.run();
+    click(harness, site);
+}
+
+fn offset_of(harness: &Harness<'_, EditorApp>, site: &str) -> Vec3 {
+    harness
+        .state()
+        .current_avatar()
+        .site(site)
+        .expect("a site of the avatar")
+        .offset
+}
+
+#[test]
+fn selecting_a_site_in_the_list_highlights_it() {
+    let mut harness = editor();
+    assert_eq!(harness.state().current_avatar().highlighted_site(), None);
+    select_site(&mut harness, "nose");
+    assert_eq!(
+        harness.state().current_avatar().highlighted_site(),
+        Some("nose")
+    );
+    assert!(harness.query_by_label("Site nose").is_some());
+    // Searching by parent joint lists the sites that joint carries.
+    harness.get_by_label("Find site").focus();
+    harness.key_press_modifiers(Modifiers::COMMAND, Key::A);
+    harness
+        .get_by_label("Find site")
+        .type_text("r_carpal_distal_interphalangeal_2");
+    harness.run();
+    click(&mut harness, "r_digit2_tip");
+    assert_eq!(
+        harness.state().current_avatar().highlighted_site(),
+        Some("r_digit2_tip")
+    );
+    assert!(harness.query_by_label("nose").is_none());
+}
+
+#[test]
+fn nudging_a_site_moves_it_bumps_the_revision_and_revert_restores_it() {
+    let mut harness = editor();
+    select_site(&mut harness, "chin");
+    let before = offset_of(&harness, "chin");
+    let revision = harness.state().current_avatar().revision();
+    click(&mut harness, "nudge z +5 mm");
+    click(&mut harness, "nudge x −1 mm");
+    let moved = offset_of(&harness, "chin") - before;
+    assert!(
+        (moved - Vec3::new(-0.001, 0.0, 0.005)).length() < 1e-6,
+        "{moved}"
+    );
+    let current = harness.state().current_avatar();
+    assert!(current.revision() >= revision + 2);
+    assert!(current.is_modified() && current.is_site_modified("chin"));
+    assert!(
+        harness.query_by_label("chin *").is_some(),
+        "the list marks the edited site"
+    );
+    click(&mut harness, "Revert site");
+    assert_eq!(offset_of(&harness, "chin"), before);
+    assert!(!harness.state().current_avatar().is_modified());
+}
+
+#[test]
+fn ctrl_z_in_the_sites_panel_undoes_the_site_edit_not_the_sign() {
+    let mut harness = editor();
+    click(&mut harness, "hamflathand");
+    select_site(&mut harness, "nose");
+    let before = offset_of(&harness, "nose");
+    click(&mut harness, "nudge y +1 mm");
+    assert_ne!(offset_of(&harness, "nose"), before);
+    harness.key_press_modifiers(Modifiers::COMMAND, Key::Z);
+    harness.run();
+    assert_eq!(offset_of(&harness, "nose"), before);
+    assert_eq!(
+        harness.state().session().current().text().chars().count(),
+        1
+    );
+    click(&mut harness, "Redo");
+    assert_ne!(offset_of(&harness, "nose"), before);
+}
+
+#[test]
+fn changing_the_parent_joint_keeps_the_site_in_place() {
+    let mut harness = editor();
+    select_site(&mut harness, "nose");
+    let skeleton = harness.state().current_avatar().avatar().skeleton.clone();
+    let rest = |harness: &Harness<'_, EditorApp>| {
+        harness
+            .state()
+            .current_avatar()
+            .site("nose")
+            .unwrap()
+            .rest_position(&skeleton)
+    };
+    let before = rest(&harness);
+    click(&mut harness, "Parent joint");
+    click(&mut harness, "vc2");
+    let site = harness
+        .state()
+        .current_avatar()
+        .site("nose")
+        .unwrap()
+        .clone();
+    assert_eq!(skeleton.get(site.parent).name, "vc2");
+    assert!((rest(&harness) - before).length() < 1e-6);
+}
+
+#[test]
+fn save_as_new_avatar_writes_a_file_that_loads_back_equal() {
+    let directory = tempfile::tempdir().unwrap();
+    let path = directory.path().join("my-signer.toml");
+    let mut harness = editor();
+    select_site(&mut harness, "r_digit2_tip");
+    click(&mut harness, "nudge x +5 mm");
+    harness.state_mut().save_avatar_as(&path);
+    harness.run();
+    let current = harness.state().current_avatar();
+    assert!(!current.is_modified());
+    assert_eq!(current.source(), &AvatarSource::File(path.clone()));
+    let loaded = avatar::load(&path).expect("the saved avatar loads");
+    assert!(loaded.warnings.is_empty(), "{:?}", loaded.warnings);
+    assert_eq!(&loaded.avatar, current.avatar());
+    assert_eq!(loaded.avatar.name, "my-signer");
+    assert_eq!(
+        avatar::to_toml(&loaded.avatar),
+        std::fs::read_to_string(&path).unwrap()
+    );
+    // A file avatar saves in place, from the panel's button.
+    click(&mut harness, "nudge y −5 mm");
+    click(&mut harness, "Save avatar");
+    let again = avatar::load(&path).unwrap().avatar;
+    assert_eq!(&again, harness.state().current_avatar().avatar());
+}
+
+#[test]
+fn a_built_in_avatar_offers_save_as_instead_of_overwriting() {
+    let mut harness = editor();
+    select_site(&mut harness, "chin");
+    click(&mut harness, "nudge z +1 mm");
+    assert!(
+        harness
+            .get_by_label("Save avatar")
+            .accesskit_node()
+            .is_disabled(),
+        "Save is disabled for a built-in avatar"
+    );
+    assert!(
+        !harness
+            .get_by_label("Save as new avatar…")
+            .accesskit_node()
+            .is_disabled()
+    );
+}
+
+#[test]
+fn a_broken_avatar_file_gives_a_located_error_and_keeps_the_previous_avatar() {
+    let directory = tempfile::tempdir().unwrap();
+    let path = directory.path().join("broken.toml");
+    let text = avatar::to_toml(&avatar::default_avatar());
+    let broken = text.replacen("forearm = ", "forearm = \"long\" # ", 1);
+    std::fs::write(&path, &broken).unwrap();
+    let line = broken
+        .lines()
+        .position(|l| l.starts_with("forearm"))
+        .unwrap()
+        + 1;
+    let mut harness = editor();
+    select_site(&mut harness, "chin");
+    click(&mut harness, "nudge z +1 mm");
+    harness
+        .state_mut()
+        .request_avatar(AvatarSource::File(path.clone()));
+    harness.run();
+    // The calibration is unsaved: the editor asks first.
+    click(&mut harness, "Discard");
+    let located = format!("{}:{line}:", path.display());
+    let problem = harness
+        .state()
+        .sites_panel()
+        .problem()
+        .expect("the loading error is shown")
+        .to_owned();
+    assert!(problem.starts_with(&located), "{problem}");
+    assert_eq!(
+        harness.query_all_by_label(&problem).count(),
+        2,
+        "shown in the status bar and in the sites panel"
+    );
+    let current = harness.state().current_avatar();
+    assert_eq!(current.avatar().name, "default");
+    assert!(current.is_site_modified("chin"), "the edits are kept too");
+}
+
+#[test]
+fn the_picker_switches_avatars_and_asks_before_discarding_edits() {
+    let mut harness = editor();
+    click(&mut harness, "Current avatar");
+    click(&mut harness, "compact");
+    assert_eq!(harness.state().current_avatar().avatar().name, "compact");
+    let compact_height = harness
+        .state()
+        .current_avatar()
+        .avatar()
+        .measurements
+        .height;
+    select_site(&mut harness, "chin");
+    click(&mut harness, "nudge z +1 mm");
+    click(&mut harness, "Current avatar");
+    click(&mut harness, "default");
+    assert!(harness.query_by_label("Unsaved changes").is_some());
+    click(&mut harness, "Cancel");
+    let current = harness.state().current_avatar();
+    assert_eq!(current.avatar().measurements.height, compact_height);
+    assert!(current.is_modified());
+    click(&mut harness, "Current avatar");
+    click(&mut harness, "default");
+    click(&mut harness, "Discard");
+    let current = harness.state().current_avatar();
+    assert_eq!(current.avatar().name, "default");
+    assert!(!current.is_modified());
+    assert_eq!(current.highlighted_site(), Some("chin"));
+}
+
+#[test]
+fn quitting_with_unsaved_site_edits_asks_first() {
+    let mut harness = editor();
+    select_site(&mut harness, "chin");
+    click(&mut harness, "nudge z +1 mm");
+    harness
+        .input_mut()
+        .viewports
+        .entry(ViewportId::ROOT)
+        .or_default()
+        .events
+        .push(ViewportEvent::Close);
+    harness.run();
+    assert!(
+        harness
+            .query_by_label_contains("discard the unsaved site edits of avatar default")
+            .is_some()
+    );
+}
