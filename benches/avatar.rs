@@ -1,8 +1,10 @@
 //! Avatar costs the editor pays on every edit or frame: forward kinematics of a full pose
-//! (target ≤ 5 µs), world positions of every site, and loading / deriving an avatar.
+//! (target ≤ 5 µs), world positions of every site, loading / deriving an avatar, and a site
+//! edit in the sites panel up to the updated avatar the preview re-synthesizes with.
 
 use criterion::{Criterion, criterion_group, criterion_main};
-use glam::Quat;
+use glam::{Quat, Vec3};
+use signloom::app::CurrentAvatar;
 use signloom::avatar::{self, Avatar, AvatarSource, BUILT_IN, Measurements, Pose, WorldPose};
 use std::hint::black_box;
 
@@ -64,5 +66,38 @@ fn bench(c: &mut Criterion) {
     });
 }
 
-criterion_group!(benches, bench);
+/// A site edit in the sites panel: a nudge button (its own undo step, which copies the site
+/// table), one frame of a drag (merged into the open undo step), and the unsaved-edits check
+/// the panel and the title make every frame. The preview's re-synthesis is measured by the
+/// synthesis benches.
+fn site_edit(c: &mut Criterion) {
+    let mut current = CurrentAvatar::default();
+    let step = Vec3::new(0.0, 0.0, 1e-4);
+    c.bench_function("avatar_site_nudge_as_undo_step", |b| {
+        b.iter(|| {
+            current.seal_edits();
+            current
+                .nudge_site(black_box("nose"), black_box(step))
+                .expect("the nose stays within reach of the skull base");
+            current.undo();
+            black_box(current.avatar());
+        })
+    });
+    let mut current = CurrentAvatar::default();
+    let mut sign = 1.0;
+    c.bench_function("avatar_site_drag_frame", |b| {
+        b.iter(|| {
+            sign = -sign;
+            current
+                .nudge_site(black_box("r_digit2_tip"), black_box(step * sign))
+                .expect("a 0.1 mm move is always within reach");
+            black_box((current.revision(), current.avatar()));
+        })
+    });
+    c.bench_function("avatar_is_modified_check", |b| {
+        b.iter(|| black_box(black_box(&current).is_modified()))
+    });
+}
+
+criterion_group!(benches, bench, site_edit);
 criterion_main!(benches);

@@ -2,7 +2,8 @@
 //! the panels report into edits of the session.
 //!
 //! Layout: menu bar; the notation field across the top; the palette on the left; the signs of
-//! the file on the right, under the lexicon panel and above the SiGML tree; the problems list at
+//! the file on the right, under the lexicon panel and above the SiGML tree; when opened, the
+//! avatar picker and sites panel between them and the centre; the problems list at
 //! the bottom; the centre shows the symbol explanation and the sign's structure (the 3D preview
 //! takes it over when the renderer lands).
 

@@ -349,7 +349,9 @@ impl SitesPanel {
             }
             if ui
                 .add_enabled(current.can_redo(), egui::Button::new("Redo"))
-                .on_hover_text("redo the site edit undone (Ctrl+Shift+Z after a click in this panel)")
+                .on_hover_text(
+                    "redo the site edit undone (Ctrl+Shift+Z after a click in this panel)",
+                )
                 .clicked()
             {
                 current.redo();
