@@ -280,3 +280,41 @@ fn quitting_with_unsaved_site_edits_asks_first() {
             .is_some()
     );
 }
+
+/// A file dropped on the window.
+#[derive(Debug)]
+struct Dropped(std::path::PathBuf);
+
+impl egui::DroppedFile for Dropped {
+    fn path(&self) -> &std::path::Path {
+        &self.0
+    }
+
+    fn bytes(&self) -> Result<Vec<u8>, String> {
+        std::fs::read(&self.0).map_err(|e| e.to_string())
+    }
+}
+
+#[test]
+fn dropping_an_avatar_file_on_the_window_switches_to_it() {
+    let directory = tempfile::tempdir().unwrap();
+    let path = directory.path().join("dropped.toml");
+    let compact = avatar::load_source(&AvatarSource::BuiltIn("compact"))
+        .unwrap()
+        .avatar;
+    avatar::save(&compact, &path).unwrap();
+    let mut harness = editor();
+    harness
+        .input_mut()
+        .dropped_files
+        .push(std::sync::Arc::new(Dropped(path.clone())));
+    harness.run();
+    let current = harness.state().current_avatar();
+    assert_eq!(current.source(), &AvatarSource::File(path));
+    assert_eq!(current.avatar(), &compact);
+    assert_eq!(
+        harness.state().session().signs().len(),
+        1,
+        "not opened as signs"
+    );
+}

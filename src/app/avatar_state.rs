@@ -315,6 +315,8 @@ impl CurrentAvatar {
         };
         avatar::save(&self.avatar, &path)?;
         self.saved = self.avatar.clone();
+        // The file now holds every site: nothing is derived or repaired any more.
+        self.warnings.clear();
         Ok(path)
     }
 

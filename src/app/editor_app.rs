@@ -226,7 +226,9 @@ impl EditorApp {
                 || id == panels::lexicon::rename_id()
                 || id == panels::sites::search_id()
         });
-        if self.sites.is_active(ctx) {
+        if text_box_focused {
+            // The text box's own undo.
+        } else if self.sites.is_active(ctx) {
             let redo = ctx
                 .input_mut(|i| i.consume_shortcut(&REDO) || i.consume_shortcut(&REDO_ALTERNATIVE));
             let undo = !redo && ctx.input_mut(|i| i.consume_shortcut(&UNDO));
@@ -236,7 +238,7 @@ impl EditorApp {
             if undo {
                 self.avatar.undo();
             }
-        } else if !text_box_focused {
+        } else {
             let redo = ctx
                 .input_mut(|i| i.consume_shortcut(&REDO) || i.consume_shortcut(&REDO_ALTERNATIVE));
             let undo = !redo && ctx.input_mut(|i| i.consume_shortcut(&UNDO));

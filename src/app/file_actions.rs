@@ -211,7 +211,8 @@ impl EditorApp {
         }
     }
 
-    /// Opens the first file dropped on the window.
+    /// Opens the first file dropped on the window: an avatar file (`.toml`) becomes the
+    /// current avatar, anything else is opened as signs.
     pub(super) fn handle_dropped_files(&mut self, ctx: &egui::Context) {
         let dropped: Option<PathBuf> = ctx.input(|i| {
             i.raw
@@ -221,7 +222,14 @@ impl EditorApp {
                 .find(|path| !path.as_os_str().is_empty())
         });
         if let Some(path) = dropped {
-            self.request_discard(PendingDiscard::Open(path));
+            if path
+                .extension()
+                .is_some_and(|e| e.eq_ignore_ascii_case("toml"))
+            {
+                self.request_avatar(crate::avatar::AvatarSource::File(path));
+            } else {
+                self.request_discard(PendingDiscard::Open(path));
+            }
         }
     }
 
@@ -239,7 +247,7 @@ impl EditorApp {
         painter.text(
             screen.center(),
             egui::Align2::CENTER_CENTER,
-            "Drop a .sigml or HamNoSys text file to open it",
+            "Drop a .sigml or HamNoSys text file to open it, or an avatar .toml to use it",
             egui::FontId::proportional(24.0),
             egui::Color32::WHITE,
         );
