@@ -318,3 +318,22 @@ fn dropping_an_avatar_file_on_the_window_switches_to_it() {
         "not opened as signs"
     );
 }
+
+#[test]
+fn typing_an_offset_and_a_tilt_edits_the_site() {
+    let mut harness = editor();
+    select_site(&mut harness, "chin");
+    let revision = harness.state().current_avatar().revision();
+    harness
+        .get_by_label("offset y (mm)")
+        .set_value_accesskit(-90.0);
+    harness.run();
+    harness.get_by_label("tilt").set_value_accesskit(-30.0);
+    harness.run();
+    let current = harness.state().current_avatar();
+    let site = current.site("chin").unwrap();
+    assert!((site.offset.y - -0.090).abs() < 1e-6, "{}", site.offset);
+    assert!((site.normal.y - (-30f32).to_radians().sin()).abs() < 1e-5);
+    assert!((site.normal.length() - 1.0).abs() < 1e-6);
+    assert!(current.revision() >= revision + 2);
+}

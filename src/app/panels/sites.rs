@@ -20,8 +20,9 @@ const MM_PER_M: f32 = 1000.0;
 pub const NUDGE_STEPS_MM: [f32; 2] = [1.0, 5.0];
 /// Drag speed of the offset fields: 0.1 mm per pointer pixel, the files' precision.
 const OFFSET_DRAG_SPEED: f64 = 0.1;
-/// Drag speed of the normal's components per pointer pixel.
-const NORMAL_DRAG_SPEED: f64 = 0.005;
+/// Drag speed of the normal's angles: half a degree per pointer pixel, so a drag across the
+/// panel turns it by about a right angle.
+const NORMAL_DRAG_SPEED_DEGREES: f64 = 0.5;
 /// The sites list never shrinks below this (about six rows), however tall the editor below.
 const MIN_LIST_HEIGHT: f32 = 120.0;
 /// Height of the parent joint combo's list: about fifteen of the 59 joints.
@@ -286,26 +287,44 @@ impl SitesPanel {
             current.seal_edits();
         }
 
-        ui.label("Outward normal (unit length)");
-        let mut normal = site.normal;
+        ui.label(format!(
+            "Outward normal: {:.3}, {:.3}, {:.3}",
+            site.normal.x, site.normal.y, site.normal.z
+        ));
+        let (mut azimuth, mut elevation) = normal_angles(site.normal);
         let mut normal_changed = false;
         ui.horizontal(|ui| {
-            for (axis, axis_name) in AXES.iter().enumerate() {
-                ui.label(*axis_name);
+            for (value, label, range, hint) in [
+                (
+                    &mut azimuth,
+                    "turn",
+                    -180.0..=180.0,
+                    "about the vertical: 0° forward (+z), 90° to the avatar's left (+x)",
+                ),
+                (
+                    &mut elevation,
+                    "tilt",
+                    -90.0..=90.0,
+                    "up from the horizontal: 90° straight up (+y)",
+                ),
+            ] {
+                let label = ui.label(label).on_hover_text(hint);
                 let response = ui
                     .add(
-                        egui::DragValue::new(&mut normal[axis])
-                            .speed(NORMAL_DRAG_SPEED)
-                            .range(-1.0..=1.0)
-                            .fixed_decimals(3),
+                        egui::DragValue::new(value)
+                            .speed(NORMAL_DRAG_SPEED_DEGREES)
+                            .range(range)
+                            .fixed_decimals(1)
+                            .suffix("°"),
                     )
-                    .accessible_name(format!("normal {axis_name}"));
+                    .labelled_by(label.id)
+                    .on_hover_text(hint);
                 normal_changed |= response.changed();
                 drag_ended |= response.drag_stopped() || response.lost_focus();
             }
         });
         if normal_changed && result.is_ok() {
-            result = current.set_site_normal(name, normal);
+            result = current.set_site_normal(name, normal_from_angles(azimuth, elevation));
         }
         if drag_ended {
             current.seal_edits();
@@ -392,6 +411,27 @@ impl SitesPanel {
     }
 }
 
+/// A unit normal as the two angles the panel edits (degrees): the turn about the vertical
+/// from forward (+z) towards the avatar's left (+x), and the tilt up from the horizontal.
+/// Angles rather than components, because a unit vector's components cannot be dragged one
+/// at a time: renormalising undoes the drag of the largest one.
+pub fn normal_angles(normal: Vec3) -> (f32, f32) {
+    let normal = normal.normalize_or(Vec3::Z);
+    let azimuth = normal.x.atan2(normal.z).to_degrees();
+    let elevation = normal.y.clamp(-1.0, 1.0).asin().to_degrees();
+    (azimuth, elevation)
+}
+
+/// The unit normal of [`normal_angles`]'s two angles (degrees).
+pub fn normal_from_angles(azimuth: f32, elevation: f32) -> Vec3 {
+    let (azimuth, elevation) = (azimuth.to_radians(), elevation.to_radians());
+    Vec3::new(
+        elevation.cos() * azimuth.sin(),
+        elevation.sin(),
+        elevation.cos() * azimuth.cos(),
+    )
+}
+
 /// A value field's size: `width` wide, as tall as a button.
 fn value_size(ui: &Ui, width: f32) -> egui::Vec2 {
     egui::vec2(width, ui.spacing().interact_size.y)
@@ -414,4 +454,27 @@ fn nudge_button(ui: &mut Ui, axis: usize, axis_name: &str, step_mm: f32) -> Opti
         delta[axis] = step_mm;
         delta
     })
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn normal_angles_name_directions_as_the_panel_says() {
+        assert_eq!(normal_angles(Vec3::Z), (0.0, 0.0));
+        let (left, _) = normal_angles(Vec3::X);
+        assert!((left - 90.0).abs() < 1e-4);
+        let (_, up) = normal_angles(Vec3::Y);
+        assert!((up - 90.0).abs() < 1e-4);
+        for normal in [
+            Vec3::new(0.3, -0.5, 0.8),
+            Vec3::new(-0.9, 0.1, -0.2),
+            Vec3::NEG_Z,
+        ] {
+            let normal = normal.normalize();
+            let (azimuth, elevation) = normal_angles(normal);
+            assert!((normal_from_angles(azimuth, elevation) - normal).length() < 1e-5);
+        }
+    }
 }
