@@ -6,7 +6,7 @@
 
 use crate::avatar::{
     self, Avatar, AvatarError, AvatarSource, AvatarWarning, DEFAULT_AVATAR, JointId, Loaded,
-    MAX_SITE_OFFSET, Site, SiteTable,
+    MAX_SITE_OFFSET, Site, SiteTable, WorldPose,
 };
 use glam::Vec3;
 use std::path::{Path, PathBuf};
@@ -208,6 +208,23 @@ impl CurrentAvatar {
     pub fn nudge_site(&mut self, name: &str, delta: Vec3) -> Result<(), AvatarEditError> {
         let offset = self.checked_site(name)?.offset + delta;
         self.set_site_offset(name, offset)
+    }
+
+    /// Moves the site by `delta` given in world coordinates while the avatar is in `pose`
+    /// (the preview's current frame): for nudging or dragging the site in the 3D view, where
+    /// the parent joint may be turned. The move is re-expressed in the parent's frame.
+    pub fn nudge_site_in_world(
+        &mut self,
+        name: &str,
+        delta: Vec3,
+        pose: &WorldPose,
+    ) -> Result<(), AvatarEditError> {
+        let parent = self.checked_site(name)?.parent;
+        let orientation = pose
+            .orientations
+            .get(parent.0)
+            .ok_or(AvatarEditError::UnknownJoint(parent.0))?;
+        self.nudge_site(name, orientation.inverse() * delta)
     }
 
     /// Points the site's outward normal along `normal` (in its parent's frame; normalised).
@@ -447,6 +464,28 @@ mod tests {
         );
         assert!(!current.is_modified());
         assert!(!current.can_undo());
+    }
+
+    #[test]
+    fn a_move_in_the_view_follows_the_posed_joint() {
+        let mut current = CurrentAvatar::default();
+        let skeleton = current.avatar().skeleton.clone();
+        let mut pose = avatar::Pose::rest(&skeleton);
+        let head = skeleton.joint("skullbase").unwrap();
+        pose.set_rotation(
+            head,
+            glam::Quat::from_rotation_y(std::f32::consts::FRAC_PI_2),
+        );
+        let world = skeleton.forward_kinematics(&pose);
+        let before = current.site("nose").unwrap().world(&world).0;
+        let delta = Vec3::new(0.0, 0.0, 4.0 * MM);
+        current.nudge_site_in_world("nose", delta, &world).unwrap();
+        let after = current.site("nose").unwrap().world(&world).0;
+        assert!(
+            (after - before - delta).length() < 1e-6,
+            "{}",
+            after - before
+        );
     }
 
     #[test]
