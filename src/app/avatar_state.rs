@@ -4,16 +4,14 @@
 //! re-synthesize. No egui here: the sites panel and the avatar picker drive it, and it is
 //! unit-tested on its own.
 
+use super::site_history::SiteHistory;
 use crate::avatar::{
     self, Avatar, AvatarError, AvatarSource, AvatarWarning, DEFAULT_AVATAR, JointId, Loaded,
-    MAX_SITE_OFFSET, Site, SiteTable, WorldPose,
+    MAX_SITE_OFFSET, Site, WorldPose,
 };
 use glam::Vec3;
 use std::path::{Path, PathBuf};
 
-/// How many site edits can be undone: far more than a calibration session needs, and each
-/// step is one site table (≈ 300 sites, ~15 kB), so the history stays under a few MB.
-const UNDO_DEPTH: usize = 200;
 /// A normal shorter than this has no usable direction (the avatar loader's own threshold).
 const MIN_NORMAL_LENGTH: f32 = 1e-3;
 
@@ -68,10 +66,7 @@ pub struct CurrentAvatar {
     warnings: Vec<AvatarWarning>,
     revision: u64,
     highlighted: Option<String>,
-    undo: Vec<SiteTable>,
-    redo: Vec<SiteTable>,
-    /// The site whose edits are being merged into one undo step (a drag in progress).
-    open_edit: Option<String>,
+    history: SiteHistory,
 }
 
 impl Default for CurrentAvatar {
@@ -91,9 +86,7 @@ impl CurrentAvatar {
             warnings: loaded.warnings,
             revision: 0,
             highlighted: None,
-            undo: Vec::new(),
-            redo: Vec::new(),
-            open_edit: None,
+            history: SiteHistory::default(),
         }
     }
 
@@ -276,8 +269,7 @@ impl CurrentAvatar {
     /// Puts every site back as last saved (undoable).
     pub fn revert(&mut self) {
         if self.avatar.sites != self.saved.sites {
-            self.seal_edits();
-            self.push_undo();
+            self.history.before_edit(None, &self.avatar.sites);
             self.avatar.sites = self.saved.sites.clone();
             self.revision += 1;
         }
@@ -286,41 +278,31 @@ impl CurrentAvatar {
     /// Ends the current undo step: edits of the same site until now (one drag) undo together;
     /// the next edit starts a new step. Call when a drag or text entry ends.
     pub fn seal_edits(&mut self) {
-        self.open_edit = None;
+        self.history.seal();
     }
 
     /// True when there is a site edit to undo.
     pub fn can_undo(&self) -> bool {
-        !self.undo.is_empty()
+        self.history.can_undo()
     }
 
     /// True when there is an undone site edit to redo.
     pub fn can_redo(&self) -> bool {
-        !self.redo.is_empty()
+        self.history.can_redo()
     }
 
     /// Undoes the last site edit (or revert); false when there is none.
     pub fn undo(&mut self) -> bool {
-        self.seal_edits();
-        let Some(sites) = self.undo.pop() else {
-            return false;
-        };
-        self.redo
-            .push(std::mem::replace(&mut self.avatar.sites, sites));
-        self.revision += 1;
-        true
+        let undone = self.history.undo(&mut self.avatar.sites);
+        self.revision += u64::from(undone);
+        undone
     }
 
     /// Redoes the last undone site edit; false when there is none.
     pub fn redo(&mut self) -> bool {
-        self.seal_edits();
-        let Some(sites) = self.redo.pop() else {
-            return false;
-        };
-        self.undo
-            .push(std::mem::replace(&mut self.avatar.sites, sites));
-        self.revision += 1;
-        true
+        let redone = self.history.redo(&mut self.avatar.sites);
+        self.revision += u64::from(redone);
+        redone
     }
 
     /// Writes the avatar back to its file, atomically, and returns the file. A built-in avatar cannot be
@@ -370,22 +352,11 @@ impl CurrentAvatar {
 
     /// Applies `change` to the (existing) site, recording undo and bumping the revision.
     fn edit(&mut self, name: &str, change: impl FnOnce(&mut Site)) {
-        if self.open_edit.as_deref() != Some(name) {
-            self.push_undo();
-            self.open_edit = Some(name.to_owned());
-        }
+        self.history.before_edit(Some(name), &self.avatar.sites);
         if let Some(site) = self.avatar.sites.get_mut(name) {
             change(site);
         }
-        self.redo.clear();
         self.revision += 1;
-    }
-
-    fn push_undo(&mut self) {
-        if self.undo.len() == UNDO_DEPTH {
-            self.undo.remove(0);
-        }
-        self.undo.push(self.avatar.sites.clone());
     }
 }
 

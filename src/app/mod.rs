@@ -1,5 +1,6 @@
 //! The egui/eframe editor. Pure state (no egui) lives in [`document`], [`history`],
-//! [`selection`], [`analysis`], [`palette`], [`completion`] and [`session`], and
+//! [`selection`], [`analysis`], [`palette`], [`completion`], [`session`], [`avatar_state`]
+//! (the current avatar and its calibration), [`site_history`] and [`site_list`], and
 //! is unit-tested on its own; [`panels`] draws it, one file per panel; [`editor_app`] is the
 //! eframe application that lays the panels out and routes their actions into edits.
 
@@ -16,6 +17,7 @@ pub mod palette;
 pub mod panels;
 pub mod selection;
 pub mod session;
+pub mod site_history;
 pub mod site_list;
 
 pub use avatar_state::{AvatarEditError, CurrentAvatar};
