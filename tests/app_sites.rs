@@ -337,3 +337,54 @@ fn typing_an_offset_and_a_tilt_edits_the_site() {
     assert!((site.normal.length() - 1.0).abs() < 1e-6);
     assert!(current.revision() >= revision + 2);
 }
+
+/// The index fingertip touching the nose: `finger2` hand pointing at the signer, palm down,
+/// at the nose, touching.
+const TOUCH_NOSE: &str = "hamfinger2,hamextfingeri,hampalmd,hamnose,hamtouch";
+
+/// Where the synthesis puts the right index fingertip of [`TOUCH_NOSE`] on `avatar`.
+fn touch_nose_fingertip(avatar: &signloom::avatar::Avatar) -> Vec3 {
+    use signloom::synth::{Side, place::Placer};
+    let text = signloom::notation::names::from_names(TOUCH_NOSE).text;
+    let parsed = signloom::notation::parse(&text);
+    assert!(parsed.is_ok(), "{:?}", parsed.diagnostics);
+    let spec = signloom::phonology::lower_parsed("NOSE", &parsed).0;
+    let manual = spec.manual.as_ref().expect("a manual part");
+    let mut placer = Placer::new(avatar, Side::Right).expect("the avatar's arms");
+    let resolved = placer.resolve(avatar, None, &manual.posture, &manual.flags);
+    assert!(resolved.dominant.label.contains("digit2_tip"));
+    let mut pose = signloom::avatar::Pose::rest(&avatar.skeleton);
+    let warnings = placer.write_pose(avatar, &resolved, &mut pose);
+    assert!(warnings.is_empty(), "{warnings:?}");
+    let world = avatar.skeleton.forward_kinematics(&pose);
+    world.point(resolved.dominant.hand_joint, resolved.dominant.hand_offset)
+}
+
+#[test]
+fn moving_the_nose_site_moves_the_fingertip_of_a_touch_nose_posture() {
+    for name in ["default", "compact"] {
+        let mut harness = editor();
+        if name != "default" {
+            click(&mut harness, "Current avatar");
+            click(&mut harness, name);
+        }
+        let before = touch_nose_fingertip(harness.state().current_avatar().avatar());
+        select_site(&mut harness, "nose");
+        click(&mut harness, "nudge z +5 mm");
+        click(&mut harness, "nudge y −5 mm");
+        click(&mut harness, "nudge x +1 mm");
+        let edited = harness.state().current_avatar().avatar();
+        let nose = edited.site("nose").unwrap().rest_position(&edited.skeleton);
+        let after = touch_nose_fingertip(edited);
+        let moved = after - before;
+        // The skull base is at rest in this posture, so its frame is the world's.
+        assert!(
+            (moved - Vec3::new(0.001, -0.005, 0.005)).length() < 1e-3,
+            "{name}: the fingertip moved {moved} m"
+        );
+        assert!(
+            after.distance(nose) < 1e-3,
+            "{name}: the fingertip is on the moved nose"
+        );
+    }
+}
