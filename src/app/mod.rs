@@ -12,6 +12,7 @@ pub mod fonts;
 pub mod history;
 pub mod palette;
 pub mod panels;
+pub mod preview;
 pub mod selection;
 pub mod session;
 

@@ -8,6 +8,7 @@
 //! editor shows [`OffscreenTarget::colour_view`] with `register_native_texture`.
 //! `docs/rendering.md` describes the pipeline, the colour handling and lavapipe.
 
+pub mod animation_overlays;
 pub mod avatar_scene;
 pub mod camera;
 pub mod colour;
