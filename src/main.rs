@@ -37,6 +37,8 @@ enum Command {
     Avatar(cli::avatar::AvatarArgs),
     /// Import, export, list and search lexicon databases.
     Lexicon(cli::lexicon::LexiconArgs),
+    /// Render the avatar performing the signs to PNG (one time, or every frame).
+    Render(cli::render::RenderArgs),
 }
 
 fn main() -> ExitCode {
@@ -47,6 +49,7 @@ fn main() -> ExitCode {
         Some(Command::Convert(convert)) => cli::convert::run(&convert),
         Some(Command::Avatar(command)) => cli::avatar::run(command),
         Some(Command::Lexicon(lexicon)) => cli::lexicon::run(&lexicon),
+        Some(Command::Render(render)) => cli::render::run(&render),
     };
     match outcome {
         Ok(status) => status.into(),

@@ -118,6 +118,8 @@ fn the_gestural_form_shows_its_attributes_and_follows_edits() {
     assert!(harness.query_by_label_contains("extfidir=\"o\"").is_some());
     // Replace the palm orientation (symbol 4): select it from the structure list, then click
     // the new one in the palette.
+    harness.get_by_label("Sign, symbol by symbol").click();
+    harness.run();
     harness.get_by_label("4").click();
     harness.run();
     harness.get_by_label("hampalmu").click();

@@ -3,8 +3,7 @@
 //!
 //! Layout: menu bar; the notation field across the top; the palette on the left; the signs of
 //! the file on the right, under the lexicon panel and above the SiGML tree; the problems list at
-//! the bottom; the centre shows the symbol explanation and the sign's structure (the 3D preview
-//! takes it over when the renderer lands).
+//! the bottom; the centre shows the symbol explanation over the live 3D preview.
 
 use super::fonts;
 use super::palette::Palette;
@@ -12,6 +11,7 @@ use super::panels::lexicon::{LexiconAction, LexiconPanel};
 use super::panels::notation_field::{self, NameEntry};
 use super::panels::signs::SignsAction;
 use super::panels::{self, ERROR_COLOR};
+use super::preview::{Preview, PreviewAction, PreviewSource, performance};
 use super::selection::Selection;
 use super::session::Session;
 use crate::notation::{Diagnostic, Severity, names};
@@ -23,6 +23,9 @@ use std::path::PathBuf;
 pub struct EditorOptions {
     /// Close the window after this many frames (for the window smoke test in CI).
     pub exit_after_frames: Option<u64>,
+    /// Start the preview playing (and looping). The program sets it; tests leave it off so
+    /// the editor settles (`Harness::run`) and they drive the transport themselves.
+    pub autoplay: bool,
 }
 
 /// A message in the status bar: what the last file operation did.
@@ -74,6 +77,9 @@ pub struct EditorApp {
     /// The manual elements highlighted in the SiGML tree last frame (to scroll when it moves).
     tree_highlight: std::ops::Range<usize>,
     pub(super) lexicon: LexiconPanel,
+    /// The avatar the preview performs on.
+    avatar: crate::avatar::Avatar,
+    preview: Preview,
 }
 
 impl EditorApp {
@@ -81,6 +87,8 @@ impl EditorApp {
     pub fn new(ctx: &egui::Context, session: Session, options: EditorOptions) -> EditorApp {
         fonts::install(ctx);
         ctx.memory_mut(|m| m.request_focus(notation_field::field_id()));
+        let avatar = crate::avatar::default_avatar();
+        let preview = Preview::new(&avatar, performance::perform_signs, options.autoplay);
         EditorApp {
             session,
             palette: Palette::default_palette(),
@@ -95,7 +103,21 @@ impl EditorApp {
             title: String::new(),
             tree_highlight: 0..0,
             lexicon: LexiconPanel::default(),
+            avatar,
+            preview,
         }
+    }
+
+    /// The live preview (what it performs, the animation, the playhead).
+    pub fn preview(&self) -> &Preview {
+        &self.preview
+    }
+
+    /// Makes the preview play `source`: [`PreviewSource::Sequence`] for several signs one
+    /// after another (the lexicon panel's multi-selection), [`PreviewSource::CurrentSign`]
+    /// to return to the edited sign.
+    pub fn set_preview_source(&mut self, source: PreviewSource) {
+        self.preview.set_source(source);
     }
 
     /// Shows the lexicon panel on what opening a lexicon gave (the lexicon, or why it could
@@ -198,6 +220,11 @@ impl EditorApp {
                 || id == panels::lexicon::search_id()
                 || id == panels::lexicon::rename_id()
         });
+        let typing = text_box_focused || ctx.memory(|m| m.has_focus(notation_field::field_id()));
+        if !typing && ctx.input_mut(|i| i.consume_key(Modifiers::NONE, Key::Space)) {
+            let duration = self.preview.performance().animation().duration();
+            self.preview.transport_mut().toggle_play(duration);
+        }
         if !text_box_focused {
             let redo = ctx
                 .input_mut(|i| i.consume_shortcut(&REDO) || i.consume_shortcut(&REDO_ALTERNATIVE));
@@ -441,7 +468,16 @@ impl EditorApp {
         }
     }
 
-    fn central_panel(&mut self, ui: &mut egui::Ui, hovered: Option<usize>) {
+    fn central_panel(
+        &mut self,
+        ui: &mut egui::Ui,
+        hovered: Option<usize>,
+        render_state: Option<&egui_wgpu::RenderState>,
+    ) {
+        // After the other panels, so this frame's edits are performed in this frame.
+        let elapsed = ui.input(|i| i.stable_dt);
+        self.preview
+            .update(&self.session, &self.avatar, AVATAR_REVISION, elapsed);
         let doc = self.session.current();
         let explained = hovered.or_else(|| doc.selection().focused_symbol(doc.len()));
         if let Some(index) = panels::structure::show(ui, doc, explained) {
@@ -450,8 +486,21 @@ impl EditorApp {
                 .select(Selection::range(index..index + 1));
             ui.memory_mut(|m| m.request_focus(notation_field::field_id()));
         }
+        ui.separator();
+        let action = self
+            .preview
+            .show(ui, render_state, &self.avatar, AVATAR_REVISION, None);
+        if let Some(PreviewAction::SelectSpan(span)) = action {
+            self.session
+                .current_mut()
+                .select(Selection::range(span.start..span.end));
+            ui.memory_mut(|m| m.request_focus(notation_field::field_id()));
+        }
     }
 }
+
+/// Revision of the editor's one avatar (it does not change yet).
+const AVATAR_REVISION: u64 = 0;
 
 /// "1 error", "2 errors".
 fn counted(count: usize, noun: &str) -> String {
@@ -468,7 +517,7 @@ fn gloss_id() -> Id {
 }
 
 impl eframe::App for EditorApp {
-    fn ui(&mut self, ui: &mut egui::Ui, _frame: &mut eframe::Frame) {
+    fn ui(&mut self, ui: &mut egui::Ui, frame: &mut eframe::Frame) {
         let ctx = ui.ctx().clone();
         self.count_frame(&ctx);
         self.handle_close_request(&ctx);
@@ -496,7 +545,8 @@ impl eframe::App for EditorApp {
             .resizable(true)
             .default_size(SIGNS_PANEL_WIDTH)
             .show(ui, |ui| self.signs_panel(ui));
-        egui::CentralPanel::default().show(ui, |ui| self.central_panel(ui, hovered));
+        let render_state = frame.wgpu_render_state();
+        egui::CentralPanel::default().show(ui, |ui| self.central_panel(ui, hovered, render_state));
 
         self.confirm_discard(&ctx);
         self.show_file_drop_hint(&ctx);

@@ -32,8 +32,15 @@ pub fn run(file: Option<PathBuf>) -> anyhow::Result<Status> {
             })?),
             Err(_) => None,
         };
-    app::run(session, lexicon, EditorOptions { exit_after_frames })
-        .map_err(|error| anyhow::anyhow!("the editor window failed: {error}"))?;
+    app::run(
+        session,
+        lexicon,
+        EditorOptions {
+            exit_after_frames,
+            autoplay: true,
+        },
+    )
+    .map_err(|error| anyhow::anyhow!("the editor window failed: {error}"))?;
     Ok(Status::Success)
 }
 

@@ -6,6 +6,7 @@ pub mod convert;
 pub mod editor;
 pub mod input;
 pub mod lexicon;
+pub mod render;
 
 use std::process::ExitCode;
 

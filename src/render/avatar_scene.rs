@@ -149,17 +149,25 @@ pub fn framing(avatar: &Avatar, world: &WorldPose, scene: &Scene) -> Option<Fram
     Some(framing)
 }
 
+/// The posed body and its eyes, with no overlays: what `signloom render` draws and what the
+/// preview draws its overlays over.
+pub fn body_scene(avatar: &Avatar, world: &WorldPose) -> Scene {
+    Scene {
+        shapes: body_shapes(avatar, world)
+            .into_iter()
+            .chain(eye_shapes(avatar, world))
+            .collect(),
+        overlays: Vec::new(),
+    }
+}
+
 /// The avatar in `pose` with its sites: the body lit and depth-tested, the sites as
 /// depth-tested dots.
 pub fn scene_from_pose(avatar: &Avatar, pose: &Pose) -> Scene {
     let world = avatar.skeleton.forward_kinematics(pose);
-    Scene {
-        shapes: body_shapes(avatar, &world)
-            .into_iter()
-            .chain(eye_shapes(avatar, &world))
-            .collect(),
-        overlays: vec![site_layer(avatar, &world)],
-    }
+    let mut scene = body_scene(avatar, &world);
+    scene.overlays.push(site_layer(avatar, &world));
+    scene
 }
 
 #[cfg(test)]

@@ -189,6 +189,12 @@ impl Performance {
     }
 }
 
+/// The editor's synthesizer. Until `synth::perform` lands on this branch the signs are not
+/// performed and the avatar stands at rest; the preview machinery around it is complete.
+pub fn perform_signs(avatar: &Avatar, _signs: &[PreviewSign]) -> Animation {
+    rest_animation(avatar)
+}
+
 /// The avatar standing at rest: one frame.
 fn rest_animation(avatar: &Avatar) -> Animation {
     Animation::new(REST_FPS, vec![Pose::rest(&avatar.skeleton)])

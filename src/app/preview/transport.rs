@@ -85,6 +85,11 @@ impl Transport {
         }
     }
 
+    /// Stops playing; the playhead stays where it is.
+    pub fn pause(&mut self) {
+        self.playing = false;
+    }
+
     /// Pauses and puts the playhead at `time`, clamped to `0..=duration`.
     pub fn seek(&mut self, time: f32, duration: f32) {
         self.playing = false;
