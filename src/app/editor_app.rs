@@ -5,6 +5,7 @@
 //! the file on the right, under the lexicon panel and above the SiGML tree; the problems list at
 //! the bottom; the centre shows the symbol explanation over the live 3D preview.
 
+use super::avatar_state::CurrentAvatar;
 use super::fonts;
 use super::palette::Palette;
 use super::panels::lexicon::{LexiconAction, LexiconPanel};
@@ -77,8 +78,8 @@ pub struct EditorApp {
     /// The manual elements highlighted in the SiGML tree last frame (to scroll when it moves).
     tree_highlight: std::ops::Range<usize>,
     pub(super) lexicon: LexiconPanel,
-    /// The avatar the preview performs on.
-    avatar: crate::avatar::Avatar,
+    /// The avatar the preview performs on and the sites panel calibrates.
+    pub(super) avatar: CurrentAvatar,
     preview: Preview,
 }
 
@@ -87,8 +88,12 @@ impl EditorApp {
     pub fn new(ctx: &egui::Context, session: Session, options: EditorOptions) -> EditorApp {
         fonts::install(ctx);
         ctx.memory_mut(|m| m.request_focus(notation_field::field_id()));
-        let avatar = crate::avatar::default_avatar();
-        let preview = Preview::new(&avatar, performance::perform_signs, options.autoplay);
+        let avatar = CurrentAvatar::default();
+        let preview = Preview::new(
+            avatar.avatar(),
+            performance::perform_signs,
+            options.autoplay,
+        );
         EditorApp {
             session,
             palette: Palette::default_palette(),
@@ -199,6 +204,16 @@ impl EditorApp {
                 is_error: true,
             },
         });
+    }
+
+    /// The current avatar (what the preview synthesizes with and the sites panel edits).
+    pub fn current_avatar(&self) -> &CurrentAvatar {
+        &self.avatar
+    }
+
+    /// The current avatar, to edit or switch it.
+    pub fn current_avatar_mut(&mut self) -> &mut CurrentAvatar {
+        &mut self.avatar
     }
 
     /// The signs being edited.
@@ -476,8 +491,12 @@ impl EditorApp {
     ) {
         // After the other panels, so this frame's edits are performed in this frame.
         let elapsed = ui.input(|i| i.stable_dt);
-        self.preview
-            .update(&self.session, &self.avatar, AVATAR_REVISION, elapsed);
+        self.preview.update(
+            &self.session,
+            self.avatar.avatar(),
+            self.avatar.revision(),
+            elapsed,
+        );
         let doc = self.session.current();
         let explained = hovered.or_else(|| doc.selection().focused_symbol(doc.len()));
         if let Some(index) = panels::structure::show(ui, doc, explained) {
@@ -487,9 +506,13 @@ impl EditorApp {
             ui.memory_mut(|m| m.request_focus(notation_field::field_id()));
         }
         ui.separator();
-        let action = self
-            .preview
-            .show(ui, render_state, &self.avatar, AVATAR_REVISION, None);
+        let action = self.preview.show(
+            ui,
+            render_state,
+            self.avatar.avatar(),
+            self.avatar.revision(),
+            self.avatar.highlighted_site(),
+        );
         if let Some(PreviewAction::SelectSpan(span)) = action {
             self.session
                 .current_mut()
@@ -498,9 +521,6 @@ impl EditorApp {
         }
     }
 }
-
-/// Revision of the editor's one avatar (it does not change yet).
-const AVATAR_REVISION: u64 = 0;
 
 /// "1 error", "2 errors".
 fn counted(count: usize, noun: &str) -> String {
