@@ -1,12 +1,24 @@
 //! The editor's work per keystroke: a symbol inserted into a typical sign (the HearAI
 //! "autobus", 10 symbols) until the UI state is ready — the edit recorded for undo, the sign
 //! re-parsed and lowered to its gestural form — and what each frame derives from it for the
-//! SiGML tree (the `hns_sign` and `hamgestural_sign` elements).
+//! SiGML tree (the `hns_sign` and `hamgestural_sign` elements). Then the preview: keystroke →
+//! new animation ready (the edit, then the preview's re-synthesis and hand trajectories), and
+//! one preview frame at 1280×800 (pose sampled, scene with the default overlays, rendered on
+//! the headless adapter and waited for, as the editor's texture is).
 
 use criterion::{BatchSize, Criterion, criterion_group, criterion_main};
+use signloom::app::preview::overlays::{FrameContent, Overlays};
+use signloom::app::preview::performance::{Performance, PreviewSource, perform_signs, performable};
 use signloom::app::{Session, SignDocument};
+use signloom::avatar::{Pose, default_avatar};
 use signloom::phonology::SignSpec;
+use signloom::render::animation_overlays::HandTrajectories;
+use signloom::render::avatar_scene::{body_scene, framing};
+use signloom::render::{CameraPreset, Gpu, OrbitCamera, RenderStyle, SceneRenderer};
 use std::hint::black_box;
+
+/// The preview's size in the benchmark: the whole editor window, the largest it can be.
+const PREVIEW_SIZE: (u32, u32) = (1280, 800);
 
 fn autobus() -> String {
     let path = concat!(
@@ -61,5 +73,104 @@ fn keystroke(c: &mut Criterion) {
     });
 }
 
-criterion_group!(benches, keystroke);
+/// Keystroke → new animation ready: the edit as above, then what the preview does with it
+/// in the same frame (performer input from the session, synthesis, hand trajectories).
+fn keystroke_to_animation(c: &mut Criterion) {
+    let text = autobus();
+    let avatar = default_avatar();
+    let source = format!("autobus\t{text}\n");
+    c.bench_function(
+        "keystroke: insert a symbol until the new animation is ready",
+        |b| {
+            b.iter_batched(
+                || {
+                    let session = Session::from_text(&source, None);
+                    let mut performance = Performance::new(&avatar);
+                    let input = performable(&session, &PreviewSource::CurrentSign);
+                    performance.update(&avatar, 0, input, perform_signs);
+                    (session, performance)
+                },
+                |(mut session, mut performance)| {
+                    session.current_mut().replace_selection("\u{E0C6}");
+                    let input = performable(&session, &PreviewSource::CurrentSign);
+                    performance.update(&avatar, 0, input, perform_signs);
+                    let trajectories = HandTrajectories::of(&avatar, performance.animation());
+                    black_box((performance.generation(), trajectories))
+                },
+                BatchSize::SmallInput,
+            )
+        },
+    );
+}
+
+/// One preview frame at 1280×800 on the headless adapter (lavapipe without a GPU), at the
+/// adapter's multisampling and at 1×, waited for but not read back.
+fn preview_frame(c: &mut Criterion) {
+    let gpu = match Gpu::headless() {
+        Ok(gpu) => gpu,
+        Err(error) => {
+            eprintln!("preview frame bench skipped: {error}");
+            return;
+        }
+    };
+    eprintln!("adapter: {}", gpu.adapter_summary());
+    let avatar = default_avatar();
+    let session = Session::from_text(&format!("autobus\t{}\n", autobus()), None);
+    let mut performance = Performance::new(&avatar);
+    performance.update(
+        &avatar,
+        0,
+        performable(&session, &PreviewSource::CurrentSign),
+        perform_signs,
+    );
+    let animation = performance.animation();
+    let trajectories = HandTrajectories::of(&avatar, animation);
+    let rest = avatar
+        .skeleton
+        .forward_kinematics(&Pose::rest(&avatar.skeleton));
+    let framed = framing(&avatar, &rest, &body_scene(&avatar, &rest)).expect("a body");
+    let (width, height) = PREVIEW_SIZE;
+    let camera = OrbitCamera::preset(CameraPreset::Front, &framed, width as f32 / height as f32);
+    let mut group = c.benchmark_group("preview");
+    group.sample_size(10);
+    for samples in [gpu.sample_count(), 1] {
+        let mut renderer = SceneRenderer::new(&gpu.device, samples);
+        let target = renderer
+            .create_target(&gpu.device, width, height)
+            .expect("a 1280x800 target");
+        let mut frame = 0usize;
+        group.bench_function(format!("frame_1280x800_{samples}x_msaa"), |b| {
+            b.iter(|| {
+                frame = (frame + 1) % animation.frames().len();
+                let time = animation.frame_time(frame);
+                let world = avatar.skeleton.forward_kinematics(&animation.sample(time));
+                let content = FrameContent {
+                    avatar: &avatar,
+                    world: &world,
+                    animation,
+                    trajectories: &trajectories,
+                    time,
+                    overlays: Overlays::default(),
+                    highlighted_site: Some("nose"),
+                };
+                renderer
+                    .render(
+                        &gpu.device,
+                        &gpu.queue,
+                        &target,
+                        &content.scene(),
+                        &camera,
+                        &RenderStyle::default(),
+                    )
+                    .expect("renders");
+                gpu.device
+                    .poll(wgpu::PollType::wait_indefinitely())
+                    .expect("the frame completes");
+            })
+        });
+    }
+    group.finish();
+}
+
+criterion_group!(benches, keystroke, keystroke_to_animation, preview_frame);
 criterion_main!(benches);

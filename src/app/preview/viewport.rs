@@ -132,6 +132,7 @@ impl Viewport {
         let response = ui
             .allocate_rect(rect, Sense::click_and_drag())
             .on_hover_cursor(egui::CursorIcon::Grab);
+        response.widget_info(|| egui::WidgetInfo::labeled(egui::Role::Image, true, "3D preview"));
         if response.clicked() || response.drag_started() {
             // Away from the notation field, so Space plays and pauses.
             response.request_focus();
