@@ -96,7 +96,12 @@ pub struct Session {
     read_problems: Vec<Vec<SigmlDiagnostic>>,
     current: usize,
     file: Option<PathBuf>,
+    /// Tells this session from every other one made in this run (see [`Session::id`]).
+    id: u64,
 }
+
+/// The id the next session gets.
+static NEXT_SESSION_ID: std::sync::atomic::AtomicU64 = std::sync::atomic::AtomicU64::new(0);
 
 impl Default for Session {
     fn default() -> Self {
@@ -135,6 +140,7 @@ impl Session {
             read_problems: Vec::new(),
             current: 0,
             file,
+            id: NEXT_SESSION_ID.fetch_add(1, std::sync::atomic::Ordering::Relaxed),
         };
         let hns: Vec<(HnsSign, Vec<SigmlDiagnostic>)> = session
             .document
@@ -266,6 +272,12 @@ impl Session {
             path: path.to_owned(),
             reason,
         })
+    }
+
+    /// A number no other session of this run has: the preview tells a newly opened file or
+    /// lexicon entry from further edits of the same one by it.
+    pub fn id(&self) -> u64 {
+        self.id
     }
 
     /// The file the session was opened from or last saved to.

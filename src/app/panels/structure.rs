@@ -2,10 +2,14 @@
 //! the pointer, else at the caret), and, folded away until opened, the sign read symbol by
 //! symbol with the category of each, so the structure of the notation can be checked.
 
-use super::{EXPLAINED_GLYPH_SIZE, LIST_GLYPH_SIZE, glyph_text, severity_color};
+use super::{LIST_GLYPH_SIZE, glyph_text, severity_color};
 use crate::app::document::SignDocument;
 use crate::notation::symbols;
 use egui::{RichText, Ui};
+
+/// Glyph size of the explained symbol: two text lines high, so the explanation leaves the
+/// preview under it most of the centre.
+const HEADER_GLYPH_SIZE: f32 = 40.0;
 
 /// Height of the open symbol list before it scrolls: about six rows, so the preview keeps
 /// most of the centre.
@@ -65,16 +69,18 @@ fn explanation(ui: &mut Ui, doc: &SignDocument, index: usize) {
     let analysis = doc.analysis();
     let c = analysis.symbols()[index];
     ui.horizontal(|ui| {
-        ui.label(glyph_text(c, EXPLAINED_GLYPH_SIZE));
+        ui.label(glyph_text(c, HEADER_GLYPH_SIZE));
         ui.vertical(|ui| match analysis.symbol(index) {
             Some(symbol) => {
-                ui.label(RichText::new(symbol.name).strong().size(16.0));
-                ui.label(format!(
-                    "symbol {} of {} · {}",
-                    index + 1,
-                    doc.len(),
-                    symbol.category.as_str()
-                ));
+                ui.horizontal(|ui| {
+                    ui.label(RichText::new(symbol.name).strong().size(16.0));
+                    ui.weak(format!(
+                        "symbol {} of {} · {}",
+                        index + 1,
+                        doc.len(),
+                        symbol.category.as_str()
+                    ));
+                });
                 ui.label(symbol.meaning);
             }
             None => {

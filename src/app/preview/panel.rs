@@ -15,8 +15,8 @@ use crate::render::CameraPreset;
 use crate::render::animation_overlays::HandTrajectories;
 use egui::Ui;
 
-/// Height kept under the view for the transport row, the timeline and a few warnings.
-const CONTROLS_HEIGHT: f32 = 150.0;
+/// Height kept under the view for the transport row and the timeline (points).
+const CONTROLS_HEIGHT: f32 = 66.0;
 /// Smallest height of the 3D view (points).
 const MIN_VIEW_HEIGHT: f32 = 120.0;
 /// Height of the warnings list before it scrolls: about three rows.
@@ -38,6 +38,9 @@ pub struct Preview {
     viewport: Viewport,
     trajectories: (u64, HandTrajectories),
     perform: Performer,
+    /// The session and sign last performed: when it changes, the old animation is no
+    /// "last good version" of the new sign.
+    subject: Option<(u64, usize)>,
 }
 
 impl Preview {
@@ -61,6 +64,7 @@ impl Preview {
             viewport: Viewport::default(),
             trajectories,
             perform,
+            subject: None,
         }
     }
 
@@ -103,6 +107,14 @@ impl Preview {
     /// nothing did), keeps the playhead inside the animation, and advances it by `elapsed`
     /// seconds of real time.
     pub fn update(&mut self, session: &Session, avatar: &Avatar, revision: u64, elapsed: f32) {
+        let subject = (session.id(), session.current_index());
+        if self.subject != Some(subject) {
+            if self.subject.is_some() && self.source == PreviewSource::CurrentSign {
+                self.performance.forget(avatar);
+                self.transport.seek_keeping_play(0.0);
+            }
+            self.subject = Some(subject);
+        }
         let input = performable(session, &self.source);
         if self
             .performance
@@ -150,7 +162,13 @@ impl Preview {
             avatar_revision: revision,
             highlighted_site: highlighted_site.map(str::to_owned),
         };
-        let height = (ui.available_height() - CONTROLS_HEIGHT).max(MIN_VIEW_HEIGHT);
+        let warnings_height = if animation.warnings.is_empty() {
+            0.0
+        } else {
+            WARNINGS_HEIGHT
+        };
+        let height =
+            (ui.available_height() - CONTROLS_HEIGHT - warnings_height).max(MIN_VIEW_HEIGHT);
         let rect =
             egui::Rect::from_min_size(ui.cursor().min, egui::vec2(ui.available_width(), height));
         let output = self.viewport.show(ui, rect, render_state, &content, key);
@@ -177,9 +195,11 @@ impl Preview {
                 }
             }
             ui.separator();
-            for (label, switch) in self.overlays.switches() {
-                ui.checkbox(switch, label);
-            }
+            ui.menu_button("Overlays", |ui| {
+                for (label, switch) in self.overlays.switches() {
+                    ui.checkbox(switch, label);
+                }
+            });
         });
     }
 
@@ -196,11 +216,20 @@ impl Preview {
                 ui.weak("Nothing to perform: the avatar stands at rest.");
             }
             Freshness::Stale(errors) => {
-                let noun = if errors == 1 { "error" } else { "errors" };
                 ui.colored_label(
                     WARNING_COLOR,
                     format!(
-                        "The notation has {errors} {noun}: showing the last version that could be performed."
+                        "The notation has {}: showing the last version that could be performed.",
+                        errors_text(errors)
+                    ),
+                );
+            }
+            Freshness::Unperformable(errors) => {
+                ui.colored_label(
+                    WARNING_COLOR,
+                    format!(
+                        "The notation has {}: nothing to perform until it is fixed.",
+                        errors_text(errors)
                     ),
                 );
             }
@@ -241,6 +270,15 @@ impl Preview {
             .span
             .filter(|_| on_edited_sign)
             .map(PreviewAction::SelectSpan)
+    }
+}
+
+/// "1 error", "3 errors".
+fn errors_text(count: usize) -> String {
+    if count == 1 {
+        "1 error".to_owned()
+    } else {
+        format!("{count} errors")
     }
 }
 

@@ -109,9 +109,12 @@ pub enum Freshness {
     Current,
     /// The input is empty: the rest pose.
     Rest,
-    /// The notation has errors (this many): the animation is the last one that could be
-    /// performed.
+    /// The notation has errors (this many): the animation is the last one of this sign
+    /// that could be performed.
     Stale(usize),
+    /// The notation has errors (this many) and nothing of this sign could be performed yet:
+    /// the rest pose.
+    Unperformable(usize),
 }
 
 /// Turns signs into an animation on an avatar: the synthesizer.
@@ -143,7 +146,7 @@ impl Performance {
         &self.animation
     }
 
-    /// Whether [`Performance::animation`] is the current input's.
+    /// Whether [`Performance::animation`] is the current input's (or a stale one's, or rest).
     pub fn freshness(&self) -> Freshness {
         self.freshness
     }
@@ -169,7 +172,10 @@ impl Performance {
         let (wanted, freshness) = match &input {
             Performable::Signs(signs) => (Some(signs.as_slice()), Freshness::Current),
             Performable::Nothing => (None, Freshness::Rest),
-            Performable::Errors(count) => (self.performed.as_deref(), Freshness::Stale(*count)),
+            Performable::Errors(count) => match self.performed.as_deref() {
+                Some(signs) => (Some(signs), Freshness::Stale(*count)),
+                None => (None, Freshness::Unperformable(*count)),
+            },
         };
         self.freshness = freshness;
         if !avatar_changed && wanted == self.performed.as_deref() {
@@ -186,6 +192,16 @@ impl Performance {
             Performable::Errors(_) => {}
         }
         true
+    }
+
+    /// Forgets what was performed (another sign is being edited now): the avatar stands at
+    /// rest until the new sign can be performed, instead of showing the old sign as its
+    /// "last good version".
+    pub fn forget(&mut self, avatar: &Avatar) {
+        if self.performed.take().is_some() {
+            self.animation = rest_animation(avatar);
+            self.generation += 1;
+        }
     }
 }
 
@@ -258,6 +274,22 @@ mod tests {
         performance.update(&avatar, 0, input, counting_performer);
         assert!(matches!(performance.freshness(), Freshness::Stale(_)));
         assert_eq!(performance.animation().duration(), good);
+    }
+
+    #[test]
+    fn another_signs_errors_do_not_show_the_previous_sign() {
+        let avatar = default_avatar();
+        let mut performance = Performance::new(&avatar);
+        let good = session("A\thamflathand,hamextfingeru,hampalml,hamchest\n");
+        let input = performable(&good, &PreviewSource::CurrentSign);
+        performance.update(&avatar, 0, input, counting_performer);
+        assert!(performance.animation().frames().len() > 1);
+        performance.forget(&avatar);
+        let broken = session("B\thamflathand,hamextfingeru,hamchest\n");
+        let input = performable(&broken, &PreviewSource::CurrentSign);
+        performance.update(&avatar, 0, input, counting_performer);
+        assert_eq!(performance.freshness(), Freshness::Unperformable(1));
+        assert_eq!(performance.animation().frames().len(), 1, "the rest pose");
     }
 
     #[test]

@@ -97,6 +97,13 @@ impl Transport {
         self.time = clamp_time(time, duration);
     }
 
+    /// Puts the playhead at `time` (not negative) without changing whether it plays: a
+    /// newly chosen sign starts from its beginning.
+    pub fn seek_keeping_play(&mut self, time: f32) {
+        self.held = 0.0;
+        self.time = if time.is_nan() { 0.0 } else { time.max(0.0) };
+    }
+
     /// Pauses and moves the playhead by `frames` frames (negative: back) from the frame
     /// nearest to it, at `fps` frames per second, within `0..=duration`.
     pub fn step(&mut self, frames: i32, fps: f32, duration: f32) {
@@ -113,7 +120,7 @@ impl Transport {
     /// [`MAX_STEP`]) through an animation of `duration` seconds: at the end it stops, or,
     /// when looping, holds the last frame for [`LOOP_HOLD`] and starts again.
     pub fn advance(&mut self, elapsed: f32, duration: f32) {
-        if !self.playing || !(elapsed > 0.0) {
+        if !self.playing || elapsed.is_nan() || elapsed <= 0.0 {
             return;
         }
         let step = elapsed.min(MAX_STEP) * self.speed;

@@ -17,7 +17,10 @@ const SEGMENT_COLOURS: [Color32; 2] = [
 /// The playhead line.
 const PLAYHEAD_COLOUR: Color32 = Color32::from_rgb(0xff, 0xd4, 0x1f);
 
-/// The control row: buttons, loop, speed, time.
+/// Width of the speed slider (points): the row must fit the narrowest centre panel.
+const SPEED_SLIDER_WIDTH: f32 = 90.0;
+
+/// The control row: buttons, loop, speed.
 pub fn controls(ui: &mut Ui, transport: &mut Transport, animation: &Animation) {
     let (fps, duration) = (animation.fps(), animation.duration());
     ui.horizontal(|ui| {
@@ -51,6 +54,7 @@ pub fn controls(ui: &mut Ui, transport: &mut Transport, animation: &Animation) {
         if ui.checkbox(&mut looping, "Loop").changed() {
             transport.set_looping(looping);
         }
+        ui.spacing_mut().slider_width = SPEED_SLIDER_WIDTH;
         let mut speed = transport.speed();
         let slider = egui::Slider::new(&mut speed, MIN_SPEED..=MAX_SPEED)
             .logarithmic(true)
@@ -59,18 +63,11 @@ pub fn controls(ui: &mut Ui, transport: &mut Transport, animation: &Animation) {
         if ui.add(slider).changed() {
             transport.set_speed(speed);
         }
-        let frame = animation.nearest_frame(transport.time());
-        ui.monospace(format!(
-            "{:5.2} / {:.2} s  frame {}/{}",
-            transport.time(),
-            duration,
-            frame,
-            animation.frames().len() - 1
-        ));
     });
 }
 
-/// The scrub timeline: click or drag to move the playhead (pauses).
+/// The scrub timeline: click or drag to move the playhead (pauses). The time and frame are
+/// written at its right end.
 pub fn timeline(ui: &mut Ui, transport: &mut Transport, animation: &Animation) {
     let width = ui.available_width();
     let (rect, response) =
@@ -114,6 +111,20 @@ pub fn timeline(ui: &mut Ui, transport: &mut Transport, animation: &Animation) {
             Stroke::new(2.0, WARNING_COLOR),
         );
     }
+    let frame = animation.nearest_frame(transport.time());
+    painter.text(
+        egui::pos2(rect.right() - 4.0, rect.bottom() - 1.0),
+        egui::Align2::RIGHT_BOTTOM,
+        format!(
+            "{:.2} / {:.2} s · frame {}/{}",
+            transport.time(),
+            duration,
+            frame,
+            animation.frames().len() - 1
+        ),
+        egui::FontId::monospace(11.0),
+        visuals.text_color(),
+    );
     let x = x_of(transport.time());
     painter.line_segment(
         [egui::pos2(x, rect.top()), egui::pos2(x, rect.bottom())],
