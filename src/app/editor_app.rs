@@ -2,10 +2,9 @@
 //! the panels report into edits of the session.
 //!
 //! Layout: menu bar; the notation field across the top; the palette on the left; the signs of
-//! the file on the right, under the lexicon panel and above the SiGML tree; when opened, the
-//! avatar picker and sites panel between them and the centre; the problems list at
-//! the bottom; the centre shows the symbol explanation and the sign's structure (the 3D preview
-//! takes it over when the renderer lands).
+//! the file on the right, under the lexicon panel and above the SiGML tree; the problems list at
+//! the bottom; the centre shows the symbol explanation over the live 3D preview. The left
+//! panel's "Sites" tab swaps the palette for the avatar picker and the sites panel.
 
 use super::avatar_state::CurrentAvatar;
 use super::fonts;
@@ -15,6 +14,7 @@ use super::panels::notation_field::{self, NameEntry};
 use super::panels::signs::SignsAction;
 use super::panels::sites::SitesPanel;
 use super::panels::{self, ERROR_COLOR};
+use super::preview::{Preview, PreviewAction, PreviewSource, performance};
 use super::selection::Selection;
 use super::session::Session;
 use crate::avatar::AvatarLibrary;
@@ -27,6 +27,9 @@ use std::path::PathBuf;
 pub struct EditorOptions {
     /// Close the window after this many frames (for the window smoke test in CI).
     pub exit_after_frames: Option<u64>,
+    /// Start the preview playing (and looping). The program sets it; tests leave it off so
+    /// the editor settles (`Harness::run`) and they drive the transport themselves.
+    pub autoplay: bool,
 }
 
 /// A message in the status bar: what the last file operation did.
@@ -61,9 +64,6 @@ const PALETTE_PANEL_WIDTH: f32 = 340.0;
 /// Width the signs and SiGML panel opens at: room for a `hamgestural_sign` line with its
 /// gloss and for attribute lists such as `extfidir="u" palmor="l"`.
 const SIGNS_PANEL_WIDTH: f32 = 300.0;
-/// Width the sites panel opens at: a site name, its joint, and an offset row of a value and
-/// four nudge buttons.
-const SITES_PANEL_WIDTH: f32 = 290.0;
 /// Height the problems list opens at: about five rows.
 const PROBLEMS_PANEL_HEIGHT: f32 = 120.0;
 
@@ -88,6 +88,7 @@ pub struct EditorApp {
     /// Where avatar names are looked up (the picker's list).
     pub(super) avatar_library: AvatarLibrary,
     pub(super) sites: SitesPanel,
+    preview: Preview,
 }
 
 impl EditorApp {
@@ -95,6 +96,12 @@ impl EditorApp {
     pub fn new(ctx: &egui::Context, session: Session, options: EditorOptions) -> EditorApp {
         fonts::install(ctx);
         ctx.memory_mut(|m| m.request_focus(notation_field::field_id()));
+        let avatar = CurrentAvatar::default();
+        let preview = Preview::new(
+            avatar.avatar(),
+            performance::perform_signs,
+            options.autoplay,
+        );
         EditorApp {
             session,
             palette: Palette::default_palette(),
@@ -109,10 +116,23 @@ impl EditorApp {
             title: String::new(),
             tree_highlight: 0..0,
             lexicon: LexiconPanel::default(),
-            avatar: CurrentAvatar::default(),
+            avatar,
             avatar_library: AvatarLibrary::default(),
             sites: SitesPanel::default(),
+            preview,
         }
+    }
+
+    /// The live preview (what it performs, the animation, the playhead).
+    pub fn preview(&self) -> &Preview {
+        &self.preview
+    }
+
+    /// Makes the preview play `source`: [`PreviewSource::Sequence`] for several signs one
+    /// after another (the lexicon panel's multi-selection), [`PreviewSource::CurrentSign`]
+    /// to return to the edited sign.
+    pub fn set_preview_source(&mut self, source: PreviewSource) {
+        self.preview.set_source(source);
     }
 
     /// Shows the lexicon panel on what opening a lexicon gave (the lexicon, or why it could
@@ -226,6 +246,11 @@ impl EditorApp {
                 || id == panels::lexicon::rename_id()
                 || id == panels::sites::search_id()
         });
+        let typing = text_box_focused || ctx.memory(|m| m.has_focus(notation_field::field_id()));
+        if !typing && ctx.input_mut(|i| i.consume_key(Modifiers::NONE, Key::Space)) {
+            let duration = self.preview.performance().animation().duration();
+            self.preview.transport_mut().toggle_play(duration);
+        }
         if text_box_focused {
             // The text box's own undo.
         } else if self.sites.is_active(ctx) {
@@ -409,8 +434,33 @@ impl EditorApp {
         output.hovered_symbol
     }
 
+    /// The left panel: the palette, or the avatar picker and sites panel (its "Sites" tab),
+    /// so calibrating sites leaves the centre to the preview.
+    fn left_panel(&mut self, ui: &mut egui::Ui) {
+        let sites = self.sites.is_shown();
+        ui.horizontal(|ui| {
+            if ui
+                .selectable_label(!sites, egui::RichText::new("Palette").heading())
+                .clicked()
+            {
+                self.sites.set_shown(false);
+            }
+            if ui
+                .selectable_label(sites, egui::RichText::new("Sites").heading())
+                .on_hover_text("the avatar and its significant sites, to calibrate them")
+                .clicked()
+            {
+                self.sites.set_shown(true);
+            }
+        });
+        if self.sites.is_shown() {
+            self.draw_sites_panel(ui);
+        } else {
+            self.palette_panel(ui);
+        }
+    }
+
     fn palette_panel(&mut self, ui: &mut egui::Ui) {
-        ui.heading("Palette");
         if let Some(symbol) = panels::palette::show(ui, &self.palette, &mut self.palette_query) {
             self.session
                 .current_mut()
@@ -488,13 +538,40 @@ impl EditorApp {
         }
     }
 
-    fn central_panel(&mut self, ui: &mut egui::Ui, hovered: Option<usize>) {
+    fn central_panel(
+        &mut self,
+        ui: &mut egui::Ui,
+        hovered: Option<usize>,
+        render_state: Option<&egui_wgpu::RenderState>,
+    ) {
+        // After the other panels, so this frame's edits are performed in this frame.
+        let elapsed = ui.input(|i| i.stable_dt);
+        self.preview.update(
+            &self.session,
+            self.avatar.avatar(),
+            self.avatar.revision(),
+            elapsed,
+        );
         let doc = self.session.current();
         let explained = hovered.or_else(|| doc.selection().focused_symbol(doc.len()));
         if let Some(index) = panels::structure::show(ui, doc, explained) {
             self.session
                 .current_mut()
                 .select(Selection::range(index..index + 1));
+            ui.memory_mut(|m| m.request_focus(notation_field::field_id()));
+        }
+        ui.separator();
+        let action = self.preview.show(
+            ui,
+            render_state,
+            self.avatar.avatar(),
+            self.avatar.revision(),
+            self.avatar.highlighted_site(),
+        );
+        if let Some(PreviewAction::SelectSpan(span)) = action {
+            self.session
+                .current_mut()
+                .select(Selection::range(span.start..span.end));
             ui.memory_mut(|m| m.request_focus(notation_field::field_id()));
         }
     }
@@ -515,7 +592,7 @@ fn gloss_id() -> Id {
 }
 
 impl eframe::App for EditorApp {
-    fn ui(&mut self, ui: &mut egui::Ui, _frame: &mut eframe::Frame) {
+    fn ui(&mut self, ui: &mut egui::Ui, frame: &mut eframe::Frame) {
         let ctx = ui.ctx().clone();
         self.count_frame(&ctx);
         self.handle_close_request(&ctx);
@@ -538,18 +615,13 @@ impl eframe::App for EditorApp {
         egui::Panel::left("palette")
             .resizable(true)
             .default_size(PALETTE_PANEL_WIDTH)
-            .show(ui, |ui| self.palette_panel(ui));
+            .show(ui, |ui| self.left_panel(ui));
         egui::Panel::right("signs")
             .resizable(true)
             .default_size(SIGNS_PANEL_WIDTH)
             .show(ui, |ui| self.signs_panel(ui));
-        if self.sites.is_shown() {
-            egui::Panel::right("sites")
-                .resizable(true)
-                .default_size(SITES_PANEL_WIDTH)
-                .show(ui, |ui| self.draw_sites_panel(ui));
-        }
-        egui::CentralPanel::default().show(ui, |ui| self.central_panel(ui, hovered));
+        let render_state = frame.wgpu_render_state();
+        egui::CentralPanel::default().show(ui, |ui| self.central_panel(ui, hovered, render_state));
 
         self.confirm_discard(&ctx);
         self.show_file_drop_hint(&ctx);

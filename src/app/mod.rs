@@ -15,6 +15,7 @@ pub mod fonts;
 pub mod history;
 pub mod palette;
 pub mod panels;
+pub mod preview;
 pub mod selection;
 pub mod session;
 pub mod site_history;

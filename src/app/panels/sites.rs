@@ -123,7 +123,6 @@ impl SitesPanel {
             ui.colored_label(ERROR_COLOR, problem);
         }
         ui.separator();
-        ui.heading("Sites");
         self.search(ui, current);
         self.list(ui, current);
         let below_top = ui.cursor().top();
