@@ -103,7 +103,9 @@ fn nudging_a_site_moves_it_bumps_the_revision_and_revert_restores_it() {
 #[test]
 fn ctrl_z_in_the_sites_panel_undoes_the_site_edit_not_the_sign() {
     let mut harness = editor();
+    click(&mut harness, "Palette");
     click(&mut harness, "hamflathand");
+    click(&mut harness, "Sites");
     select_site(&mut harness, "nose");
     let before = offset_of(&harness, "nose");
     click(&mut harness, "nudge y +1 mm");
@@ -387,4 +389,34 @@ fn moving_the_nose_site_moves_the_fingertip_of_a_touch_nose_posture() {
             "{name}: the fingertip is on the moved nose"
         );
     }
+}
+
+#[test]
+fn arrow_keys_nudge_the_selected_site_while_the_panel_is_active() {
+    let mut harness = editor();
+    select_site(&mut harness, "chin");
+    let before = offset_of(&harness, "chin");
+    harness.key_press(Key::ArrowRight);
+    harness.key_press_modifiers(Modifiers::SHIFT, Key::ArrowUp);
+    harness.key_press(Key::PageDown);
+    harness.run();
+    let moved = offset_of(&harness, "chin") - before;
+    assert!(
+        (moved - Vec3::new(0.001, 0.005, -0.001)).length() < 1e-6,
+        "{moved}"
+    );
+    // Each key press is its own undo step.
+    harness.key_press_modifiers(Modifiers::COMMAND, Key::Z);
+    harness.run();
+    let moved = offset_of(&harness, "chin") - before;
+    assert!(
+        (moved - Vec3::new(0.001, 0.005, 0.0)).length() < 1e-6,
+        "{moved}"
+    );
+    // Typing in the search box moves its caret, not the site.
+    click(&mut harness, "Find site");
+    let typed = offset_of(&harness, "chin");
+    harness.key_press(Key::ArrowLeft);
+    harness.run();
+    assert_eq!(offset_of(&harness, "chin"), typed);
 }

@@ -274,6 +274,15 @@ impl EditorApp {
                 self.session.current_mut().undo();
             }
         }
+        if let Some(delta) = self.sites.keyboard_nudge(ctx, &self.avatar)
+            && let Some(site) = self.avatar.highlighted_site().map(str::to_owned)
+        {
+            self.avatar.seal_edits();
+            let nudged = self.avatar.nudge_site(&site, delta);
+            self.avatar.seal_edits();
+            self.sites
+                .set_problem(nudged.err().map(|error| error.to_string()));
+        }
         if ctx.input_mut(|i| i.consume_shortcut(&SAVE_AS)) {
             self.save_as_dialog();
         }
@@ -299,7 +308,7 @@ impl EditorApp {
         }
     }
 
-    /// Keeps the window title on the file name and its modified state.
+    /// Keeps the window title on the file name and its modified state, and the avatar's.
     fn update_title(&mut self, ctx: &egui::Context) {
         let file = self
             .session
@@ -310,7 +319,13 @@ impl EditorApp {
                 |name| name.to_string_lossy().into_owned(),
             );
         let modified = if self.session.is_modified() { " *" } else { "" };
-        let title = format!("{file}{modified} - signloom");
+        // Unsaved site calibration shows too: it is lost on quitting just like unsaved signs.
+        let avatar = if self.avatar.is_modified() {
+            format!(" (avatar {} *)", self.avatar.avatar().name)
+        } else {
+            String::new()
+        };
+        let title = format!("{file}{modified}{avatar} - signloom");
         if title != self.title {
             ctx.send_viewport_cmd(egui::ViewportCommand::Title(title.clone()));
             self.title = title;

@@ -100,6 +100,40 @@ impl SitesPanel {
         self.shown && self.active
     }
 
+    /// The arrow-key nudge asked for this frame, in metres (consumed): ←/→ along x (→ is +x,
+    /// the avatar's left, to the right in the front view), ↑/↓ along y, Page Up/Page Down along
+    /// z (forward/back); 1 mm, 5 mm with Shift. Only while the panel is active, a site is
+    /// selected and no text is being typed.
+    pub fn keyboard_nudge(&self, ctx: &egui::Context, current: &CurrentAvatar) -> Option<Vec3> {
+        if !self.is_active(ctx)
+            || current.highlighted_site().is_none()
+            || ctx.egui_wants_keyboard_input()
+        {
+            return None;
+        }
+        const KEYS: [(egui::Key, Vec3); 6] = [
+            (egui::Key::ArrowRight, Vec3::X),
+            (egui::Key::ArrowLeft, Vec3::NEG_X),
+            (egui::Key::ArrowUp, Vec3::Y),
+            (egui::Key::ArrowDown, Vec3::NEG_Y),
+            (egui::Key::PageUp, Vec3::Z),
+            (egui::Key::PageDown, Vec3::NEG_Z),
+        ];
+        let [small, large] = NUDGE_STEPS_MM;
+        ctx.input_mut(|input| {
+            KEYS.iter().find_map(|(key, direction)| {
+                // Shift first: a plain key also matches with Shift held.
+                if input.consume_key(egui::Modifiers::SHIFT, *key) {
+                    Some(*direction * large / MM_PER_M)
+                } else if input.consume_key(egui::Modifiers::NONE, *key) {
+                    Some(*direction * small / MM_PER_M)
+                } else {
+                    None
+                }
+            })
+        })
+    }
+
     /// Draws the panel.
     pub fn show(
         &mut self,
