@@ -420,3 +420,34 @@ fn arrow_keys_nudge_the_selected_site_while_the_panel_is_active() {
     harness.run();
     assert_eq!(offset_of(&harness, "chin"), typed);
 }
+
+#[test]
+fn a_parent_joint_too_far_from_the_site_is_refused_with_the_reason() {
+    let mut harness = editor();
+    select_site(&mut harness, "headtop");
+    let before = harness
+        .state()
+        .current_avatar()
+        .site("headtop")
+        .unwrap()
+        .clone();
+    click(&mut harness, "Parent joint");
+    click(&mut harness, "humanoid_root");
+    let problem = harness
+        .state()
+        .sites_panel()
+        .problem()
+        .expect("the refusal is shown")
+        .to_owned();
+    assert!(
+        problem.contains("headtop") && problem.contains("humanoid_root"),
+        "{problem}"
+    );
+    assert!(harness.query_by_label(&problem).is_some());
+    let current = harness.state().current_avatar();
+    assert_eq!(current.site("headtop"), Some(&before));
+    assert!(!current.is_modified());
+    // The next edit that succeeds clears it.
+    click(&mut harness, "nudge z +1 mm");
+    assert_eq!(harness.state().sites_panel().problem(), None);
+}

@@ -9,7 +9,7 @@ use super::ERROR_COLOR;
 use super::avatar_picker::{self, AvatarPick};
 use crate::app::avatar_state::CurrentAvatar;
 use crate::app::site_list::{self, SiteGroup};
-use crate::avatar::{AvatarLibrary, JointId};
+use crate::avatar::{AvatarLibrary, JointId, Site, Skeleton};
 use egui::{Id, RichText, Ui};
 use glam::Vec3;
 
@@ -237,131 +237,27 @@ impl SitesPanel {
         }
     }
 
+    /// The selected site's editor: what the widgets ask for is applied once, at the end.
     fn site_editor(&mut self, ui: &mut Ui, current: &mut CurrentAvatar, name: &str) {
         let Some(site) = current.site(name).cloned() else {
             return;
         };
+        let skeleton = &current.avatar().skeleton;
         ui.horizontal(|ui| {
             ui.strong(format!("Site {name}"));
             if current.is_site_modified(name) {
                 ui.weak("(modified)");
             }
         });
-        let skeleton = &current.avatar().skeleton;
         let rest = site.rest_position(skeleton) * MM_PER_M;
         ui.weak(format!(
             "at rest: {:.1}, {:.1}, {:.1} mm (+x = the avatar's left, +y up, +z forward)",
             rest.x, rest.y, rest.z
         ));
-        let mut result = Ok(());
-        let parent_name = skeleton.get(site.parent).name;
-        let mut new_parent = None;
-        ui.horizontal(|ui| {
-            let label = ui.label("Parent joint");
-            egui::ComboBox::from_id_salt("signloom.sites.parent")
-                .selected_text(parent_name)
-                .height(JOINT_LIST_HEIGHT)
-                .show_ui(ui, |ui| {
-                    for (index, joint) in skeleton.joints().iter().enumerate() {
-                        if ui
-                            .selectable_label(index == site.parent.0, joint.name)
-                            .clicked()
-                            && index != site.parent.0
-                        {
-                            new_parent = Some(JointId(index));
-                        }
-                    }
-                })
-                .response
-                .labelled_by(label.id)
-                .on_hover_text("the offset is re-expressed so that the site does not move");
-        });
-        if let Some(parent) = new_parent {
-            current.seal_edits();
-            result = current.set_site_parent(name, parent);
-            current.seal_edits();
-        }
-
-        ui.label(format!("Offset from {parent_name} (mm)"));
-        let mut offset_mm = site.offset * MM_PER_M;
-        let mut offset_changed = false;
-        let mut drag_ended = false;
-        let mut nudge = None;
-        for (axis, axis_name) in AXES.iter().enumerate() {
-            ui.horizontal(|ui| {
-                ui.label(*axis_name);
-                let response = ui
-                    .add_sized(
-                        value_size(ui, OFFSET_FIELD_WIDTH),
-                        egui::DragValue::new(&mut offset_mm[axis])
-                            .speed(OFFSET_DRAG_SPEED)
-                            .fixed_decimals(1)
-                            .suffix(" mm"),
-                    )
-                    .accessible_name(format!("offset {axis_name} (mm)"));
-                offset_changed |= response.changed();
-                drag_ended |= response.drag_stopped() || response.lost_focus();
-                for step in NUDGE_STEPS_MM.iter().rev() {
-                    nudge = nudge.or(nudge_button(ui, axis, axis_name, -step));
-                }
-                for step in NUDGE_STEPS_MM {
-                    nudge = nudge.or(nudge_button(ui, axis, axis_name, step));
-                }
-            });
-        }
-        if offset_changed && result.is_ok() {
-            result = current.set_site_offset(name, offset_mm / MM_PER_M);
-        }
-        if let Some(delta) = nudge
-            && result.is_ok()
-        {
-            current.seal_edits();
-            result = current.nudge_site(name, delta / MM_PER_M);
-            current.seal_edits();
-        }
-
-        ui.label(format!(
-            "Outward normal: {:.3}, {:.3}, {:.3}",
-            site.normal.x, site.normal.y, site.normal.z
-        ));
-        let (mut azimuth, mut elevation) = normal_angles(site.normal);
-        let mut normal_changed = false;
-        ui.horizontal(|ui| {
-            for (value, label, range, hint) in [
-                (
-                    &mut azimuth,
-                    "turn",
-                    -180.0..=180.0,
-                    "about the vertical: 0° forward (+z), 90° to the avatar's left (+x)",
-                ),
-                (
-                    &mut elevation,
-                    "tilt",
-                    -90.0..=90.0,
-                    "up from the horizontal: 90° straight up (+y)",
-                ),
-            ] {
-                let label = ui.label(label).on_hover_text(hint);
-                let response = ui
-                    .add(
-                        egui::DragValue::new(value)
-                            .speed(NORMAL_DRAG_SPEED_DEGREES)
-                            .range(range)
-                            .fixed_decimals(1)
-                            .suffix("°"),
-                    )
-                    .labelled_by(label.id)
-                    .on_hover_text(hint);
-                normal_changed |= response.changed();
-                drag_ended |= response.drag_stopped() || response.lost_focus();
-            }
-        });
-        if normal_changed && result.is_ok() {
-            result = current.set_site_normal(name, normal_from_angles(azimuth, elevation));
-        }
-        if drag_ended {
-            current.seal_edits();
-        }
+        let mut input = EditorInput::default();
+        parent_row(ui, skeleton, &site, &mut input);
+        offset_rows(ui, skeleton.get(site.parent).name, &site, &mut input);
+        normal_row(ui, &site, &mut input);
         ui.horizontal(|ui| {
             if ui
                 .add_enabled(
@@ -370,22 +266,47 @@ impl SitesPanel {
                 )
                 .on_hover_text("back to the saved avatar's site")
                 .clicked()
-                && result.is_ok()
             {
-                result = current.revert_site(name);
+                input.edit = Some(SiteEdit::Revert);
             }
             if ui.button("Deselect").clicked() {
-                current.highlight(None);
+                input.deselect = true;
             }
         });
-        match result {
-            Ok(())
-                if offset_changed || normal_changed || nudge.is_some() || new_parent.is_some() =>
-            {
-                self.problem = None;
+        self.apply(current, name, input);
+    }
+
+    /// Carries out the editor's input on the site `name`; a refused edit is shown in red.
+    fn apply(&mut self, current: &mut CurrentAvatar, name: &str, input: EditorInput) {
+        if let Some(edit) = input.edit {
+            let result = match edit {
+                // A drag frame or a typed value continues the open undo step.
+                SiteEdit::Offset(offset) => current.set_site_offset(name, offset),
+                SiteEdit::Normal(normal) => current.set_site_normal(name, normal),
+                // A click is one step of its own.
+                SiteEdit::Parent(parent) => {
+                    current.seal_edits();
+                    current.set_site_parent(name, parent)
+                }
+                SiteEdit::Nudge(delta) => {
+                    current.seal_edits();
+                    current.nudge_site(name, delta)
+                }
+                SiteEdit::Revert => current.revert_site(name),
+            };
+            if matches!(
+                edit,
+                SiteEdit::Parent(_) | SiteEdit::Nudge(_) | SiteEdit::Revert
+            ) {
+                current.seal_edits();
             }
-            Ok(()) => {}
-            Err(error) => self.problem = Some(error.to_string()),
+            self.problem = result.err().map(|error| error.to_string());
+        }
+        if input.drag_ended {
+            current.seal_edits();
+        }
+        if input.deselect {
+            current.highlight(None);
         }
     }
 
@@ -441,6 +362,128 @@ impl SitesPanel {
             }
         });
         action
+    }
+}
+
+/// One change of the selected site asked for by the editor's widgets this frame.
+#[derive(Clone, Copy, Debug)]
+enum SiteEdit {
+    /// Hang it from another joint (offset re-expressed).
+    Parent(JointId),
+    /// A new offset (m), dragged or typed.
+    Offset(Vec3),
+    /// A nudge button (m).
+    Nudge(Vec3),
+    /// A new outward normal.
+    Normal(Vec3),
+    /// Back to the saved copy.
+    Revert,
+}
+
+/// What the site editor's widgets reported this frame.
+#[derive(Debug, Default)]
+struct EditorInput {
+    edit: Option<SiteEdit>,
+    /// A drag ended or a typed value was left: the undo step closes.
+    drag_ended: bool,
+    deselect: bool,
+}
+
+/// The parent joint combo (every joint of the skeleton).
+fn parent_row(ui: &mut Ui, skeleton: &Skeleton, site: &Site, input: &mut EditorInput) {
+    ui.horizontal(|ui| {
+        let label = ui.label("Parent joint");
+        egui::ComboBox::from_id_salt("signloom.sites.parent")
+            .selected_text(skeleton.get(site.parent).name)
+            .height(JOINT_LIST_HEIGHT)
+            .show_ui(ui, |ui| {
+                for (index, joint) in skeleton.joints().iter().enumerate() {
+                    let is_parent = index == site.parent.0;
+                    if ui.selectable_label(is_parent, joint.name).clicked() && !is_parent {
+                        input.edit = Some(SiteEdit::Parent(JointId(index)));
+                    }
+                }
+            })
+            .response
+            .labelled_by(label.id)
+            .on_hover_text("the offset is re-expressed so that the site does not move");
+    });
+}
+
+/// The offset in mm, one row per axis: the value and the nudge buttons.
+fn offset_rows(ui: &mut Ui, parent: &str, site: &Site, input: &mut EditorInput) {
+    ui.label(format!("Offset from {parent} (mm)"));
+    let mut offset_mm = site.offset * MM_PER_M;
+    for (axis, axis_name) in AXES.iter().enumerate() {
+        ui.horizontal(|ui| {
+            ui.label(*axis_name);
+            let response = ui
+                .add_sized(
+                    value_size(ui, OFFSET_FIELD_WIDTH),
+                    egui::DragValue::new(&mut offset_mm[axis])
+                        .speed(OFFSET_DRAG_SPEED)
+                        .fixed_decimals(1)
+                        .suffix(" mm"),
+                )
+                .accessible_name(format!("offset {axis_name} (mm)"));
+            if response.changed() {
+                input.edit = Some(SiteEdit::Offset(offset_mm / MM_PER_M));
+            }
+            input.drag_ended |= response.drag_stopped() || response.lost_focus();
+            let steps = NUDGE_STEPS_MM
+                .iter()
+                .rev()
+                .map(|s| -s)
+                .chain(NUDGE_STEPS_MM);
+            for step in steps {
+                if let Some(delta_mm) = nudge_button(ui, axis, axis_name, step) {
+                    input.edit = Some(SiteEdit::Nudge(delta_mm / MM_PER_M));
+                }
+            }
+        });
+    }
+}
+
+/// The outward normal: its components, and the turn and tilt angles that edit it.
+fn normal_row(ui: &mut Ui, site: &Site, input: &mut EditorInput) {
+    ui.label(format!(
+        "Outward normal: {:.3}, {:.3}, {:.3}",
+        site.normal.x, site.normal.y, site.normal.z
+    ));
+    let (mut azimuth, mut elevation) = normal_angles(site.normal);
+    let mut changed = false;
+    ui.horizontal(|ui| {
+        for (value, label, range, hint) in [
+            (
+                &mut azimuth,
+                "turn",
+                -180.0..=180.0,
+                "about the vertical: 0° forward (+z), 90° to the avatar's left (+x)",
+            ),
+            (
+                &mut elevation,
+                "tilt",
+                -90.0..=90.0,
+                "up from the horizontal: 90° straight up (+y)",
+            ),
+        ] {
+            let label = ui.label(label).on_hover_text(hint);
+            let response = ui
+                .add(
+                    egui::DragValue::new(value)
+                        .speed(NORMAL_DRAG_SPEED_DEGREES)
+                        .range(range)
+                        .fixed_decimals(1)
+                        .suffix("°"),
+                )
+                .labelled_by(label.id)
+                .on_hover_text(hint);
+            changed |= response.changed();
+            input.drag_ended |= response.drag_stopped() || response.lost_focus();
+        }
+    });
+    if changed {
+        input.edit = Some(SiteEdit::Normal(normal_from_angles(azimuth, elevation)));
     }
 }
 
