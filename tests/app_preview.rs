@@ -195,3 +195,44 @@ fn another_panel_can_play_a_sequence_of_signs() {
             .is_some()
     );
 }
+
+#[test]
+fn hovering_a_site_dot_names_the_site() {
+    let mut harness = editor(MOVING);
+    harness.state_mut().preview_overlays_mut().sites = true;
+    harness.run();
+    let view = harness.get_by_label("3D preview").rect();
+    let camera = harness
+        .state()
+        .preview()
+        .camera()
+        .expect("the view was shown");
+    let nose = {
+        let app = harness.state();
+        let avatar = app.current_avatar().avatar();
+        let world = avatar
+            .skeleton
+            .forward_kinematics(&app.preview().performance().animation().sample(0.0));
+        avatar.site("nose").unwrap().world(&world).0
+    };
+    let ndc = camera
+        .view_projection(view.width() / view.height())
+        .project_point3(nose);
+    let at = egui::pos2(
+        view.left() + (ndc.x + 1.0) * 0.5 * view.width(),
+        view.top() + (1.0 - ndc.y) * 0.5 * view.height(),
+    );
+    harness.hover_at(at);
+    harness.run();
+    let hovered = harness.state().preview().hovered_site().map(str::to_owned);
+    assert!(
+        hovered
+            .as_deref()
+            .is_some_and(|name| name.starts_with("nose")),
+        "{hovered:?}"
+    );
+    // Away from the body, no site.
+    harness.hover_at(view.left_top() + egui::vec2(5.0, 5.0));
+    harness.run();
+    assert_eq!(harness.state().preview().hovered_site(), None);
+}

@@ -118,6 +118,11 @@ impl EditorApp {
         &self.preview
     }
 
+    /// The preview's overlay switches (what the Overlays menu toggles).
+    pub fn preview_overlays_mut(&mut self) -> &mut crate::app::preview::Overlays {
+        self.preview.overlays_mut()
+    }
+
     /// Makes the preview play `source`: [`PreviewSource::Sequence`] for several signs one
     /// after another (the lexicon panel's multi-selection), [`PreviewSource::CurrentSign`]
     /// to return to the edited sign.

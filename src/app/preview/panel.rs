@@ -41,6 +41,8 @@ pub struct Preview {
     /// The session and sign last performed: when it changes, the old animation is no
     /// "last good version" of the new sign.
     subject: Option<(u64, usize)>,
+    /// The site under the pointer in the last frame.
+    hovered_site: Option<String>,
 }
 
 impl Preview {
@@ -65,6 +67,7 @@ impl Preview {
             trajectories,
             perform,
             subject: None,
+            hovered_site: None,
         }
     }
 
@@ -96,6 +99,16 @@ impl Preview {
     /// The playhead, to drive it (keyboard shortcuts).
     pub fn transport_mut(&mut self) -> &mut Transport {
         &mut self.transport
+    }
+
+    /// The site whose name the view shows (under the pointer, with the sites overlay on).
+    pub fn hovered_site(&self) -> Option<&str> {
+        self.hovered_site.as_deref()
+    }
+
+    /// The view's camera, once the view has been shown.
+    pub fn camera(&self) -> Option<crate::render::OrbitCamera> {
+        self.viewport.camera()
     }
 
     /// The overlay switches.
@@ -172,7 +185,9 @@ impl Preview {
         let rect =
             egui::Rect::from_min_size(ui.cursor().min, egui::vec2(ui.available_width(), height));
         let output = self.viewport.show(ui, rect, render_state, &content, key);
-        if output.interacting || self.transport.is_playing() {
+        self.hovered_site = output.hovered_site;
+        let moving = self.transport.is_playing() && animation.duration() > 0.0;
+        if output.interacting || moving {
             ui.ctx().request_repaint();
         }
         ui.add_space(4.0);
