@@ -2,7 +2,7 @@
 //! significant sites and neutral-space grid as overlays. The one place in `render` that
 //! knows the avatar types.
 
-use crate::avatar::{Avatar, BodyPart, Pose, Shape as BodyShape, WorldPose};
+use crate::avatar::{Avatar, BodyPart, Pose, Shape as BodyShape, Side, WorldPose};
 use crate::render::camera::Framing;
 use crate::render::colour::Colour;
 use crate::render::scene::{OverlayLayer, Scene, Shape};
@@ -31,6 +31,14 @@ pub const EYE_COLOUR: Colour = Colour::from_srgb8(0x2a, 0x24, 0x20);
 pub const EYE_RADIUS: f32 = 0.006;
 /// The sites the eyes are drawn at (HamNoSys "eyes", the left and right one).
 const EYE_SITES: [&str; 2] = ["eyes_left_at", "eyes_right_at"];
+/// The palm's inner surface: lighter (#ecc0a4, the skin tone's warmth kept) than the back of
+/// the hand, as real palms are, so which way the palm faces — half of a HamNoSys hand
+/// orientation — reads at a glance from any camera.
+pub const PALM_SKIN: Colour = Colour::from_srgb8(0xec, 0xc0, 0xa4);
+/// Half thickness of the palm-surface plate (m): 1.5 mm, thin enough to read as skin, thick
+/// enough not to fight the palm box in the depth buffer.
+const PALM_SURFACE_HALF_THICKNESS: f32 = 0.0015;
+
 /// Rounding of the palm box's edges, as a fraction of its smallest half extent (half the
 /// palm's thickness): a palm has soft edges, not the box's sharp ones.
 pub const PALM_ROUNDING: f32 = 0.6;
@@ -83,13 +91,48 @@ fn posed_shape(part: &BodyPart, world: &WorldPose) -> Shape {
     }
 }
 
-/// The posed body as shapes, one per body part.
+/// The lighter plate on the inner face of a palm box (the face towards the body's midline
+/// in the rest pose, where the palms face the thighs); `None` for any other part.
+fn palm_surface(part: &BodyPart, world: &WorldPose) -> Option<Shape> {
+    let side = if part.name == "l_palm" {
+        Side::Left
+    } else if part.name == "r_palm" {
+        Side::Right
+    } else {
+        return None;
+    };
+    let BodyShape::Box {
+        centre,
+        half_extents,
+    } = part.shape
+    else {
+        return None;
+    };
+    let inward = -side.lateral();
+    let local_centre = centre + inward * (half_extents.x - PALM_SURFACE_HALF_THICKNESS * 0.5);
+    // The plate covers the palm's flat face, up to where its rounded edges begin.
+    let rounding = half_extents.min_element() * PALM_ROUNDING;
+    let plate = Vec3::new(
+        PALM_SURFACE_HALF_THICKNESS,
+        (half_extents.y - rounding).max(PALM_SURFACE_HALF_THICKNESS),
+        (half_extents.z - rounding).max(PALM_SURFACE_HALF_THICKNESS),
+    );
+    Some(Shape::rounded_box(
+        world.point(part.joint, local_centre),
+        plate,
+        world.orientations[part.joint.0],
+        PALM_SURFACE_HALF_THICKNESS,
+        PALM_SKIN,
+    ))
+}
+
+/// The posed body as shapes: one per body part, plus the palm surfaces.
 pub fn body_shapes(avatar: &Avatar, world: &WorldPose) -> Vec<Shape> {
-    avatar
-        .geometry
-        .parts()
+    let parts = avatar.geometry.parts();
+    parts
         .iter()
         .map(|part| posed_shape(part, world))
+        .chain(parts.iter().filter_map(|part| palm_surface(part, world)))
         .collect()
 }
 
@@ -181,10 +224,42 @@ mod tests {
         let scene = scene_from_pose(&avatar, &Pose::rest(&avatar.skeleton));
         assert_eq!(
             scene.shapes.len(),
-            avatar.geometry.parts().len() + EYE_SITES.len()
+            avatar.geometry.parts().len() + 2 + EYE_SITES.len(),
+            "every part, two palm surfaces, two eyes"
         );
         assert_eq!(scene.overlays[0].points.len(), avatar.sites.len());
         scene.validate().expect("the default avatar is drawable");
+    }
+
+    #[test]
+    fn each_palm_surface_lies_on_the_inner_face_of_its_palm() {
+        let avatar = default_avatar();
+        let world = avatar
+            .skeleton
+            .forward_kinematics(&Pose::rest(&avatar.skeleton));
+        let shapes = body_shapes(&avatar, &world);
+        let plates: Vec<&Shape> = shapes.iter().filter(|s| s.colour == PALM_SKIN).collect();
+        assert_eq!(plates.len(), 2);
+        for (side, name) in [(Side::Left, "l_palm"), (Side::Right, "r_palm")] {
+            let index = avatar
+                .geometry
+                .parts()
+                .iter()
+                .position(|p| p.name == name)
+                .unwrap();
+            let (palm_min, palm_max) = shapes[index].bounds();
+            let palm_centre = (palm_min + palm_max) * 0.5;
+            let plate = plates
+                .iter()
+                .find(|p| {
+                    let (min, max) = p.bounds();
+                    ((min + max) * 0.5 - palm_centre).length() < 0.03
+                })
+                .expect("a plate on this palm");
+            let (min, max) = plate.bounds();
+            let towards_midline = ((min + max) * 0.5 - palm_centre).dot(-side.lateral());
+            assert!(towards_midline > 0.01, "{name}: {towards_midline}");
+        }
     }
 
     #[test]
