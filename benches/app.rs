@@ -7,8 +7,9 @@
 //! the headless adapter and waited for, as the editor's texture is).
 
 use criterion::{BatchSize, Criterion, criterion_group, criterion_main};
+use signloom::app::preview::Synthesizer;
 use signloom::app::preview::overlays::{FrameContent, Overlays};
-use signloom::app::preview::performance::{Performance, PreviewSource, perform_signs, performable};
+use signloom::app::preview::performance::{Performance, PreviewSource, performable};
 use signloom::app::{Session, SignDocument};
 use signloom::avatar::{Pose, default_avatar};
 use signloom::phonology::SignSpec;
@@ -86,14 +87,15 @@ fn keystroke_to_animation(c: &mut Criterion) {
                 || {
                     let session = Session::from_text(&source, None);
                     let mut performance = Performance::new(&avatar);
+                    let mut synthesizer = Synthesizer::default();
                     let input = performable(&session, &PreviewSource::CurrentSign);
-                    performance.update(&avatar, 0, input, perform_signs);
-                    (session, performance)
+                    performance.update(&avatar, 0, input, |a, s| synthesizer.perform(a, 0, s));
+                    (session, performance, synthesizer)
                 },
-                |(mut session, mut performance)| {
+                |(mut session, mut performance, mut synthesizer)| {
                     session.current_mut().replace_selection("\u{E0C6}");
                     let input = performable(&session, &PreviewSource::CurrentSign);
-                    performance.update(&avatar, 0, input, perform_signs);
+                    performance.update(&avatar, 0, input, |a, s| synthesizer.perform(a, 0, s));
                     let trajectories = HandTrajectories::of(&avatar, performance.animation());
                     black_box((performance.generation(), trajectories))
                 },
@@ -117,11 +119,12 @@ fn preview_frame(c: &mut Criterion) {
     let avatar = default_avatar();
     let session = Session::from_text(&format!("autobus\t{}\n", autobus()), None);
     let mut performance = Performance::new(&avatar);
+    let mut synthesizer = Synthesizer::default();
     performance.update(
         &avatar,
         0,
         performable(&session, &PreviewSource::CurrentSign),
-        perform_signs,
+        |a, s| synthesizer.perform(a, 0, s),
     );
     let animation = performance.animation();
     let trajectories = HandTrajectories::of(&avatar, animation);

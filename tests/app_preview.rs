@@ -35,13 +35,14 @@ fn duration(harness: &Harness<'_, EditorApp>) -> f32 {
         .duration()
 }
 
-/// Where the right index fingertip is in the animation's last frame.
+/// Where the right index fingertip is when the sign's last movement ends (before the hands
+/// go back to rest).
 fn final_fingertip(harness: &Harness<'_, EditorApp>) -> glam::Vec3 {
     let app = harness.state();
     let avatar = app.current_avatar().avatar();
     let animation = app.preview().performance().animation();
-    let pose = animation.frames().last().unwrap();
-    let world = avatar.skeleton.forward_kinematics(pose);
+    let end = animation.signs.last().expect("the sign is timed").end;
+    let world = avatar.skeleton.forward_kinematics(&animation.sample(end));
     let tip = avatar
         .skeleton
         .end_sites()

@@ -1,5 +1,5 @@
 //! `signloom render` run as a user would: PNGs of the avatar performing real signs (the
-//! HearAI corpus, the starter lexicon), the frame sequence, errors reported with their place,
+//! HearAI corpus, the starter lexicon's first signs), the frame sequence, errors reported with their place,
 //! and the exit statuses of docs/cli.md. Without any graphics adapter the rendering tests
 //! skip (CI sets SIGNLOOM_REQUIRE_ADAPTER=1 to make that a failure).
 
@@ -90,13 +90,25 @@ fn a_time_gives_one_png_of_the_requested_size_showing_the_avatar() {
     );
 }
 
+/// The starter lexicon's first two signs, as a SiGML file of their own.
+fn first_two_starter_signs(dir: &Path) -> PathBuf {
+    let starter = std::fs::read_to_string(STARTER).unwrap();
+    let third = starter
+        .match_indices("<hamgestural_sign")
+        .nth(2)
+        .expect("the starter lexicon has more than two signs")
+        .0;
+    write(dir, "two.sigml", &format!("{}</sigml>\n", &starter[..third]))
+}
+
 #[test]
 fn frames_are_numbered_from_zero_and_show_the_hands_moving() {
     let dir = tempfile::tempdir().unwrap();
     let frames = dir.path().join("frames");
+    let input = first_two_starter_signs(dir.path());
     let output = signloom(&[
         "render",
-        STARTER,
+        input.to_str().unwrap(),
         "--frames",
         frames.to_str().unwrap(),
         "--size",

@@ -12,7 +12,7 @@ use super::panels::lexicon::{LexiconAction, LexiconPanel};
 use super::panels::notation_field::{self, NameEntry};
 use super::panels::signs::SignsAction;
 use super::panels::{self, ERROR_COLOR};
-use super::preview::{Preview, PreviewAction, PreviewSource, performance};
+use super::preview::{Preview, PreviewAction, PreviewSource};
 use super::selection::Selection;
 use super::session::Session;
 use crate::notation::{Diagnostic, Severity, names};
@@ -89,11 +89,7 @@ impl EditorApp {
         fonts::install(ctx);
         ctx.memory_mut(|m| m.request_focus(notation_field::field_id()));
         let avatar = CurrentAvatar::default();
-        let preview = Preview::new(
-            avatar.avatar(),
-            performance::perform_signs,
-            options.autoplay,
-        );
+        let preview = Preview::new(avatar.avatar(), options.autoplay);
         EditorApp {
             session,
             palette: Palette::default_palette(),

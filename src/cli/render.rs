@@ -18,6 +18,7 @@ use signloom::phonology::SignSpec;
 use signloom::render::avatar_scene::{body_scene, framing};
 use signloom::render::{CameraPreset, HeadlessRenderer, OrbitCamera, RenderStyle};
 use signloom::sigml::{self, SignBody};
+use signloom::synth::perform::{PerformOptions, SignInput, perform};
 use std::path::{Path, PathBuf};
 
 /// Arguments of `signloom render`.
@@ -78,11 +79,7 @@ pub fn run(args: &RenderArgs) -> anyhow::Result<Status> {
         eprintln!("avatar: {warning}");
     }
     let avatar = loaded.avatar;
-    let preview_signs: Vec<_> = signs
-        .into_iter()
-        .map(|(gloss, spec)| signloom::app::preview::PreviewSign { gloss, spec })
-        .collect();
-    let animation = signloom::app::preview::performance::perform_signs(&avatar, &preview_signs);
+    let animation = perform(&avatar, &signs, &PerformOptions::default());
     for warning in &animation.warnings {
         let when = warning
             .time
@@ -146,12 +143,9 @@ pub fn run(args: &RenderArgs) -> anyhow::Result<Status> {
     })
 }
 
-/// The signs of `document` the synthesis can perform, as (gloss, sign model), and whether
-/// any sign was left out for its errors (each reported on standard error with its place).
-fn performable_signs(
-    name: &str,
-    document: &sigml::SigmlDocument,
-) -> (Vec<(String, SignSpec)>, bool) {
+/// The signs of `document` the synthesis can perform, and whether any sign was left out for
+/// its errors (each reported on standard error with its place).
+fn performable_signs(name: &str, document: &sigml::SigmlDocument) -> (Vec<SignInput>, bool) {
     let mut signs = Vec::new();
     let mut had_errors = false;
     for (index, sign) in document.signs().enumerate() {
@@ -168,9 +162,17 @@ fn performable_signs(
             _ if !diagnosed.is_ok() => None,
             SignBody::Hns(_) => {
                 let parsed = signloom::notation::parse(&diagnosed.hamnosys);
-                Some(signloom::phonology::lower::lower_parsed(sign.gloss(), &parsed).0)
+                let (spec, _, spans) =
+                    signloom::phonology::lower_parsed_located(sign.gloss(), &parsed);
+                Some(SignInput { spec, spans })
             }
-            SignBody::Gestural(element) => Some(sigml::gestural::read_sign(element).0),
+            SignBody::Gestural(element) => {
+                let spec = sigml::gestural::read_sign(element).0;
+                Some(SignInput::unlocated(SignSpec {
+                    gloss: sign.gloss().to_owned(),
+                    ..spec
+                }))
+            }
             SignBody::Other(element) => {
                 eprintln!(
                     "{name}:{}: error: sign {index}: <{}> is not a sign the synthesis performs",
@@ -180,7 +182,7 @@ fn performable_signs(
             }
         };
         match spec {
-            Some(spec) => signs.push((sign.gloss().to_owned(), spec)),
+            Some(input) => signs.push(input),
             None => had_errors = true,
         }
     }

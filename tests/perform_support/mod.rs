@@ -3,7 +3,6 @@
 
 #![allow(dead_code)]
 
-
 use glam::Vec3;
 use signloom::avatar::{Avatar, AvatarLibrary, JointId};
 use signloom::phonology::SignSpec;

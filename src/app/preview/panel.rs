@@ -3,7 +3,8 @@
 //! the edited sign, its symbols).
 
 use super::overlays::{FrameContent, Overlays};
-use super::performance::{Freshness, Performance, Performer, PreviewSource, performable};
+use super::performance::{Freshness, Performance, PreviewSource, performable};
+use super::synthesizer::Synthesizer;
 use super::transport::Transport;
 use super::transport_bar;
 use super::viewport::{FrameKey, Viewport};
@@ -37,7 +38,7 @@ pub struct Preview {
     overlays: Overlays,
     viewport: Viewport,
     trajectories: (u64, HandTrajectories),
-    perform: Performer,
+    synthesizer: Synthesizer,
     /// The session and sign last performed: when it changes, the old animation is no
     /// "last good version" of the new sign.
     subject: Option<(u64, usize)>,
@@ -46,9 +47,8 @@ pub struct Preview {
 }
 
 impl Preview {
-    /// The preview of `avatar` at rest, performing with `perform`; playing from the start
-    /// with `autoplay`, else paused.
-    pub fn new(avatar: &Avatar, perform: Performer, autoplay: bool) -> Preview {
+    /// The preview of `avatar` at rest; playing from the start with `autoplay`, else paused.
+    pub fn new(avatar: &Avatar, autoplay: bool) -> Preview {
         let performance = Performance::new(avatar);
         let trajectories = (
             performance.generation(),
@@ -65,7 +65,7 @@ impl Preview {
             overlays: Overlays::default(),
             viewport: Viewport::default(),
             trajectories,
-            perform,
+            synthesizer: Synthesizer::default(),
             subject: None,
             hovered_site: None,
         }
@@ -129,10 +129,11 @@ impl Preview {
             self.subject = Some(subject);
         }
         let input = performable(session, &self.source);
-        if self
-            .performance
-            .update(avatar, revision, input, self.perform)
-        {
+        let synthesizer = &mut self.synthesizer;
+        let perform = |avatar: &Avatar, signs: &[crate::synth::perform::SignInput]| {
+            synthesizer.perform(avatar, revision, signs)
+        };
+        if self.performance.update(avatar, revision, input, perform) {
             let animation = self.performance.animation();
             self.transport.fit(animation.duration());
             self.trajectories = (

@@ -7,8 +7,10 @@ use crate::app::session::Session;
 use crate::avatar::{Avatar, Pose};
 use crate::notation::Severity;
 use crate::phonology::SignSpec;
+use crate::phonology::lower::sign_spans;
 use crate::sigml::SignBody;
 use crate::synth::Animation;
+use crate::synth::perform::SignInput;
 
 /// What the preview plays.
 ///
@@ -26,20 +28,11 @@ pub enum PreviewSource {
     Sequence(Vec<(String, SignSpec)>),
 }
 
-/// One sign handed to the performer.
-#[derive(Clone, Debug, PartialEq)]
-pub struct PreviewSign {
-    /// The sign's gloss, shown on the timeline.
-    pub gloss: String,
-    /// The sign model to perform.
-    pub spec: SignSpec,
-}
-
 /// What the source gives to perform right now.
 #[derive(Clone, Debug, PartialEq)]
 pub enum Performable {
     /// These signs, in order.
-    Signs(Vec<PreviewSign>),
+    Signs(Vec<SignInput>),
     /// Nothing: the sign is empty; the avatar stands at rest.
     Nothing,
     /// The notation has this many errors and cannot be performed as it is.
@@ -52,9 +45,11 @@ pub fn performable(session: &Session, source: &PreviewSource) -> Performable {
         PreviewSource::Sequence(signs) if !signs.is_empty() => Performable::Signs(
             signs
                 .iter()
-                .map(|(gloss, spec)| PreviewSign {
-                    gloss: gloss.clone(),
-                    spec: spec.clone(),
+                .map(|(gloss, spec)| {
+                    SignInput::unlocated(SignSpec {
+                        gloss: gloss.clone(),
+                        ..spec.clone()
+                    })
                 })
                 .collect(),
         ),
@@ -69,16 +64,16 @@ fn current_sign(session: &Session) -> Performable {
     let doc = session.current();
     if doc.is_empty() {
         let only_placeholder = session.signs().len() == 1;
-        let gestural: Vec<PreviewSign> = session
+        let gestural: Vec<SignInput> = session
             .document()
             .signs()
             .filter_map(|sign| match &sign.body {
                 SignBody::Gestural(element) => {
                     let (spec, _) = crate::sigml::gestural::read_sign(element);
-                    Some(PreviewSign {
+                    Some(SignInput::unlocated(SignSpec {
                         gloss: sign.gloss().to_owned(),
-                        spec,
-                    })
+                        ..spec
+                    }))
                 }
                 _ => None,
             })
@@ -93,12 +88,14 @@ fn current_sign(session: &Session) -> Performable {
     if errors > 0 {
         return Performable::Errors(errors);
     }
-    Performable::Signs(vec![PreviewSign {
-        gloss: doc.gloss().to_owned(),
+    let analysis = doc.analysis();
+    Performable::Signs(vec![SignInput {
         spec: SignSpec {
             gloss: doc.gloss().to_owned(),
-            ..doc.analysis().gestural().0.clone()
+            ..analysis.gestural().0.clone()
         },
+        // Where each part is in the notation, so synthesis warnings point at symbols.
+        spans: analysis.parsed().signs.iter().map(sign_spans).collect(),
     }])
 }
 
@@ -117,13 +114,10 @@ pub enum Freshness {
     Unperformable(usize),
 }
 
-/// Turns signs into an animation on an avatar: the synthesizer.
-pub type Performer = fn(&Avatar, &[PreviewSign]) -> Animation;
-
 /// The animation the preview shows and what it was made from.
 pub struct Performance {
     animation: Animation,
-    performed: Option<Vec<PreviewSign>>,
+    performed: Option<Vec<SignInput>>,
     avatar_revision: Option<u64>,
     freshness: Freshness,
     generation: u64,
@@ -156,7 +150,7 @@ impl Performance {
         self.generation
     }
 
-    /// Re-synthesizes with `perform` when the input or the avatar (its `revision`) changed
+    /// Re-synthesizes with `perform` (the synthesizer: signs on an avatar → animation) when the input or the avatar (its `revision`) changed
     /// since the last call; keeps the last good input (performed again on a changed avatar)
     /// while the notation has errors, and shows the rest pose for an empty input. Returns
     /// true when the animation was replaced.
@@ -165,7 +159,7 @@ impl Performance {
         avatar: &Avatar,
         revision: u64,
         input: Performable,
-        perform: Performer,
+        perform: impl FnOnce(&Avatar, &[SignInput]) -> Animation,
     ) -> bool {
         let avatar_changed = self.avatar_revision != Some(revision);
         self.avatar_revision = Some(revision);
@@ -205,20 +199,14 @@ impl Performance {
     }
 }
 
-/// The editor's synthesizer. Until `synth::perform` lands on this branch the signs are not
-/// performed and the avatar stands at rest; the preview machinery around it is complete.
-pub fn perform_signs(avatar: &Avatar, _signs: &[PreviewSign]) -> Animation {
-    rest_animation(avatar)
+/// The avatar standing at rest: one frame (nothing to perform, or nothing performable).
+pub fn rest_animation(avatar: &Avatar) -> Animation {
+    // The performer's usual rate, so frame stepping behaves the same on it.
+    Animation::new(
+        crate::synth::perform::options::DEFAULT_FPS,
+        vec![Pose::rest(&avatar.skeleton)],
+    )
 }
-
-/// The avatar standing at rest: one frame.
-fn rest_animation(avatar: &Avatar) -> Animation {
-    Animation::new(REST_FPS, vec![Pose::rest(&avatar.skeleton)])
-}
-
-/// Frame rate given to the one-frame rest animation (any positive rate would do; this is
-/// the performer's usual rate so frame stepping behaves the same).
-const REST_FPS: f32 = 30.0;
 
 #[cfg(test)]
 mod tests {
@@ -228,13 +216,13 @@ mod tests {
 
     /// A stand-in performer: one frame per sign model field touched, so a different sign
     /// gives a different duration, with one timing per sign.
-    fn counting_performer(avatar: &Avatar, signs: &[PreviewSign]) -> Animation {
-        let frames = 1 + signs.len() * 10 + signs.iter().map(|s| s.gloss.len()).sum::<usize>();
+    fn counting_performer(avatar: &Avatar, signs: &[SignInput]) -> Animation {
+        let frames = 1 + signs.len() * 10 + signs.iter().map(|s| s.spec.gloss.len()).sum::<usize>();
         let mut animation = Animation::new(10.0, vec![Pose::rest(&avatar.skeleton); frames]);
         for (index, sign) in signs.iter().enumerate() {
             animation.signs.push(SignTiming {
                 index,
-                gloss: sign.gloss.clone(),
+                gloss: sign.spec.gloss.clone(),
                 start: index as f32,
                 end: index as f32 + 0.9,
             });
@@ -343,7 +331,8 @@ mod tests {
         match performable(&session, &PreviewSource::CurrentSign) {
             Performable::Signs(signs) => {
                 assert_eq!(signs.len(), 1);
-                assert_eq!(signs[0].gloss, "HELLO");
+                assert_eq!(signs[0].spec.gloss, "HELLO");
+                assert!(signs[0].spans.is_empty(), "no notation behind it");
                 assert!(signs[0].spec.manual.is_some());
             }
             other => panic!("expected the gestural sign, got {other:?}"),
