@@ -237,3 +237,30 @@ fn hovering_a_site_dot_names_the_site() {
     harness.run();
     assert_eq!(harness.state().preview().hovered_site(), None);
 }
+
+#[test]
+fn clicking_a_synthesis_warning_moves_the_playhead_to_it_and_selects_its_symbols() {
+    let mut harness = editor(MOVING);
+    let warning = harness
+        .state()
+        .preview()
+        .performance()
+        .animation()
+        .warnings
+        .iter()
+        .find(|w| w.time.is_some_and(|t| t > 0.0))
+        .cloned()
+        .expect("this sign's synthesis has a timed warning");
+    let label = format!("{}: {}", warning.kind.as_str(), warning.message);
+    harness
+        .query_by(|node| node.label().is_some_and(|l| l.ends_with(&label)))
+        .expect("the warning is listed")
+        .click();
+    harness.run();
+    assert!((playhead(&harness) - warning.time.unwrap()).abs() < 1e-5);
+    assert!(!harness.state().preview().transport().is_playing());
+    if let Some(span) = warning.span {
+        let selection = harness.state().session().current().selection().symbols();
+        assert_eq!(selection, span.start..span.end);
+    }
+}
