@@ -35,13 +35,14 @@ fn duration(harness: &Harness<'_, EditorApp>) -> f32 {
         .duration()
 }
 
-/// Where the right index fingertip is in the animation's last frame.
+/// Where the right index fingertip is when the sign's last movement ends (before the hands
+/// go back to rest).
 fn final_fingertip(harness: &Harness<'_, EditorApp>) -> glam::Vec3 {
     let app = harness.state();
     let avatar = app.current_avatar().avatar();
     let animation = app.preview().performance().animation();
-    let pose = animation.frames().last().unwrap();
-    let world = avatar.skeleton.forward_kinematics(pose);
+    let end = animation.signs.last().expect("the sign is timed").end;
+    let world = avatar.skeleton.forward_kinematics(&animation.sample(end));
     let tip = avatar
         .skeleton
         .end_sites()
@@ -194,4 +195,72 @@ fn another_panel_can_play_a_sequence_of_signs() {
             .query_by_label_contains("Playing a sequence of 2 signs")
             .is_some()
     );
+}
+
+#[test]
+fn hovering_a_site_dot_names_the_site() {
+    let mut harness = editor(MOVING);
+    harness.state_mut().preview_overlays_mut().sites = true;
+    harness.run();
+    let view = harness.get_by_label("3D preview").rect();
+    let camera = harness
+        .state()
+        .preview()
+        .camera()
+        .expect("the view was shown");
+    let nose = {
+        let app = harness.state();
+        let avatar = app.current_avatar().avatar();
+        let world = avatar
+            .skeleton
+            .forward_kinematics(&app.preview().performance().animation().sample(0.0));
+        avatar.site("nose").unwrap().world(&world).0
+    };
+    let ndc = camera
+        .view_projection(view.width() / view.height())
+        .project_point3(nose);
+    let at = egui::pos2(
+        view.left() + (ndc.x + 1.0) * 0.5 * view.width(),
+        view.top() + (1.0 - ndc.y) * 0.5 * view.height(),
+    );
+    harness.hover_at(at);
+    harness.run();
+    let hovered = harness.state().preview().hovered_site().map(str::to_owned);
+    assert!(
+        hovered
+            .as_deref()
+            .is_some_and(|name| name.starts_with("nose")),
+        "{hovered:?}"
+    );
+    // Away from the body, no site.
+    harness.hover_at(view.left_top() + egui::vec2(5.0, 5.0));
+    harness.run();
+    assert_eq!(harness.state().preview().hovered_site(), None);
+}
+
+#[test]
+fn clicking_a_synthesis_warning_moves_the_playhead_to_it_and_selects_its_symbols() {
+    let mut harness = editor(MOVING);
+    let warning = harness
+        .state()
+        .preview()
+        .performance()
+        .animation()
+        .warnings
+        .iter()
+        .find(|w| w.time.is_some_and(|t| t > 0.0))
+        .cloned()
+        .expect("this sign's synthesis has a timed warning");
+    let label = format!("{}: {}", warning.kind.as_str(), warning.message);
+    harness
+        .query_by(|node| node.label().is_some_and(|l| l.ends_with(&label)))
+        .expect("the warning is listed")
+        .click();
+    harness.run();
+    assert!((playhead(&harness) - warning.time.unwrap()).abs() < 1e-5);
+    assert!(!harness.state().preview().transport().is_playing());
+    if let Some(span) = warning.span {
+        let selection = harness.state().session().current().selection().symbols();
+        assert_eq!(selection, span.start..span.end);
+    }
 }

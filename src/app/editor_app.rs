@@ -14,7 +14,7 @@ use super::panels::notation_field::{self, NameEntry};
 use super::panels::signs::SignsAction;
 use super::panels::sites::SitesPanel;
 use super::panels::{self, ERROR_COLOR};
-use super::preview::{Preview, PreviewAction, PreviewSource, performance};
+use super::preview::{Preview, PreviewAction, PreviewSource};
 use super::selection::Selection;
 use super::session::Session;
 use crate::avatar::AvatarLibrary;
@@ -97,11 +97,7 @@ impl EditorApp {
         fonts::install(ctx);
         ctx.memory_mut(|m| m.request_focus(notation_field::field_id()));
         let avatar = CurrentAvatar::default();
-        let preview = Preview::new(
-            avatar.avatar(),
-            performance::perform_signs,
-            options.autoplay,
-        );
+        let preview = Preview::new(avatar.avatar(), options.autoplay);
         EditorApp {
             session,
             palette: Palette::default_palette(),
@@ -126,6 +122,11 @@ impl EditorApp {
     /// The live preview (what it performs, the animation, the playhead).
     pub fn preview(&self) -> &Preview {
         &self.preview
+    }
+
+    /// The preview's overlay switches (what the Overlays menu toggles).
+    pub fn preview_overlays_mut(&mut self) -> &mut crate::app::preview::Overlays {
+        self.preview.overlays_mut()
     }
 
     /// Makes the preview play `source`: [`PreviewSource::Sequence`] for several signs one

@@ -6,13 +6,14 @@
 //! wrist split, joint limits), [`rig`] (the avatar seen by the kernels), [`place`] (static
 //! postures: locations, hand parts, constellations, the posture solve), hand [`orientation`]
 //! from the notated directions and [`handshape`] joint angles from the HamNoSys tables and
-//! the hand's geometry.
+//! the hand's geometry; and the [`perform`]er that assembles them into an animation.
 
 pub mod animation;
 pub mod arm;
 pub mod controller;
 pub mod handshape;
 pub mod orientation;
+pub mod perform;
 pub mod place;
 pub mod rig;
 pub mod rotation;

@@ -3,7 +3,8 @@
 //! the edited sign, its symbols).
 
 use super::overlays::{FrameContent, Overlays};
-use super::performance::{Freshness, Performance, Performer, PreviewSource, performable};
+use super::performance::{Freshness, Performance, PreviewSource, performable};
+use super::synthesizer::Synthesizer;
 use super::transport::Transport;
 use super::transport_bar;
 use super::viewport::{FrameKey, Viewport};
@@ -37,16 +38,17 @@ pub struct Preview {
     overlays: Overlays,
     viewport: Viewport,
     trajectories: (u64, HandTrajectories),
-    perform: Performer,
+    synthesizer: Synthesizer,
     /// The session and sign last performed: when it changes, the old animation is no
     /// "last good version" of the new sign.
     subject: Option<(u64, usize)>,
+    /// The site under the pointer in the last frame.
+    hovered_site: Option<String>,
 }
 
 impl Preview {
-    /// The preview of `avatar` at rest, performing with `perform`; playing from the start
-    /// with `autoplay`, else paused.
-    pub fn new(avatar: &Avatar, perform: Performer, autoplay: bool) -> Preview {
+    /// The preview of `avatar` at rest; playing from the start with `autoplay`, else paused.
+    pub fn new(avatar: &Avatar, autoplay: bool) -> Preview {
         let performance = Performance::new(avatar);
         let trajectories = (
             performance.generation(),
@@ -63,8 +65,9 @@ impl Preview {
             overlays: Overlays::default(),
             viewport: Viewport::default(),
             trajectories,
-            perform,
+            synthesizer: Synthesizer::default(),
             subject: None,
+            hovered_site: None,
         }
     }
 
@@ -98,6 +101,16 @@ impl Preview {
         &mut self.transport
     }
 
+    /// The site whose name the view shows (under the pointer, with the sites overlay on).
+    pub fn hovered_site(&self) -> Option<&str> {
+        self.hovered_site.as_deref()
+    }
+
+    /// The view's camera, once the view has been shown.
+    pub fn camera(&self) -> Option<crate::render::OrbitCamera> {
+        self.viewport.camera()
+    }
+
     /// The overlay switches.
     pub fn overlays_mut(&mut self) -> &mut Overlays {
         &mut self.overlays
@@ -116,10 +129,11 @@ impl Preview {
             self.subject = Some(subject);
         }
         let input = performable(session, &self.source);
-        if self
-            .performance
-            .update(avatar, revision, input, self.perform)
-        {
+        let synthesizer = &mut self.synthesizer;
+        let perform = |avatar: &Avatar, signs: &[crate::synth::perform::SignInput]| {
+            synthesizer.perform(avatar, revision, signs)
+        };
+        if self.performance.update(avatar, revision, input, perform) {
             let animation = self.performance.animation();
             self.transport.fit(animation.duration());
             self.trajectories = (
@@ -172,7 +186,9 @@ impl Preview {
         let rect =
             egui::Rect::from_min_size(ui.cursor().min, egui::vec2(ui.available_width(), height));
         let output = self.viewport.show(ui, rect, render_state, &content, key);
-        if output.interacting || self.transport.is_playing() {
+        self.hovered_site = output.hovered_site;
+        let moving = self.transport.is_playing() && animation.duration() > 0.0;
+        if output.interacting || moving {
             ui.ctx().request_repaint();
         }
         ui.add_space(4.0);
