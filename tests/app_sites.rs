@@ -451,3 +451,55 @@ fn a_parent_joint_too_far_from_the_site_is_refused_with_the_reason() {
     click(&mut harness, "nudge z +1 mm");
     assert_eq!(harness.state().sites_panel().problem(), None);
 }
+
+/// The preview's nose target of the performed [`TOUCH_NOSE`] sign: where the target is, and
+/// where the notated hand part (the index fingertip) is at the target's time.
+fn performed_touch(harness: &Harness<'_, EditorApp>) -> (Vec3, Vec3) {
+    let app = harness.state();
+    let avatar = app.current_avatar().avatar();
+    let animation = app.preview().performance().animation();
+    let target = animation
+        .targets
+        .iter()
+        .find(|target| target.label.contains("nose"))
+        .expect("a nose target");
+    let world = avatar
+        .skeleton
+        .forward_kinematics(&animation.sample(target.time));
+    (
+        target.position,
+        world.point(target.hand_joint, target.hand_offset),
+    )
+}
+
+#[test]
+fn editing_the_nose_site_changes_the_pose_the_preview_performs() {
+    let session = Session::from_text(&format!("NOSE\t{TOUCH_NOSE}\n"), None);
+    let mut harness = Harness::builder()
+        .with_size(WINDOW_SIZE)
+        .build_eframe(|cc| {
+            let mut app = EditorApp::new(&cc.egui_ctx, session, EditorOptions::default())
+                .with_avatar_library(AvatarLibrary::default());
+            app.show_sites_panel(true);
+            app
+        });
+    harness.run();
+    let (target_before, tip_before) = performed_touch(&harness);
+    select_site(&mut harness, "nose");
+    click(&mut harness, "nudge z +5 mm");
+    let (target_after, tip_after) = performed_touch(&harness);
+    let forward = Vec3::new(0.0, 0.0, 0.005);
+    assert!(
+        (target_after - target_before - forward).length() < 1e-4,
+        "the performed target follows the nose: {}",
+        target_after - target_before
+    );
+    // The performer is re-run with the edited avatar: the pose at the target changes. How
+    // closely the fingertip follows is the performer's accuracy, checked on the placer in
+    // `moving_the_nose_site_moves_the_fingertip_of_a_touch_nose_posture`.
+    assert!(
+        tip_after.distance(tip_before) > 1e-3,
+        "the performed pose changes: the fingertip moved {}",
+        tip_after - tip_before
+    );
+}
