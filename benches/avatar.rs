@@ -4,7 +4,7 @@
 
 use criterion::{Criterion, criterion_group, criterion_main};
 use glam::{Quat, Vec3};
-use signloom::app::CurrentAvatar;
+use signloom::app::{CurrentAvatar, site_list};
 use signloom::avatar::{self, Avatar, AvatarSource, BUILT_IN, Measurements, Pose, WorldPose};
 use std::hint::black_box;
 
@@ -68,7 +68,7 @@ fn bench(c: &mut Criterion) {
 
 /// A site edit in the sites panel: a nudge button (its own undo step, which copies the site
 /// table), one frame of a drag (merged into the open undo step), and the unsaved-edits check
-/// the panel and the title make every frame. The preview's re-synthesis is measured by the
+/// the panel and the title make every frame, and the grouped, searched list. The preview's re-synthesis is measured by the
 /// synthesis benches.
 fn site_edit(c: &mut Criterion) {
     let mut current = CurrentAvatar::default();
@@ -96,6 +96,13 @@ fn site_edit(c: &mut Criterion) {
     });
     c.bench_function("avatar_is_modified_check", |b| {
         b.iter(|| black_box(black_box(&current).is_modified()))
+    });
+    // The sites panel groups and filters the list every frame it is shown.
+    c.bench_function("avatar_sites_list_all", |b| {
+        b.iter(|| black_box(site_list::grouped(current.avatar(), black_box(""))))
+    });
+    c.bench_function("avatar_sites_list_search", |b| {
+        b.iter(|| black_box(site_list::grouped(current.avatar(), black_box("tip r_"))))
     });
 }
 
