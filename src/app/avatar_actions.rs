@@ -1,6 +1,7 @@
-//! The editor's avatar operations: switching avatars from the picker (after the unsaved-edits
-//! question), opening an avatar file and saving as a new avatar through native dialogs (rfd),
-//! saving in place, and the menu that offers them.
+//! The editor's avatar operations: the left panel's Sites tab (picker and sites panel) and
+//! its arrow-key nudges, switching avatars (after the unsaved-edits question), opening an
+//! avatar file and saving as a new avatar through native dialogs (rfd), saving in place, and
+//! the menu that offers them.
 
 use super::editor_app::{EditorApp, PendingDiscard, StatusMessage};
 use super::panels::avatar_picker::{AvatarPick, OPEN_FILE_LABEL};
@@ -98,6 +99,53 @@ impl EditorApp {
             SitesAction::Pick(AvatarPick::OpenFile) => self.open_avatar_dialog(),
             SitesAction::Save => self.save_avatar(),
             SitesAction::SaveAsNew => self.save_avatar_as_dialog(),
+        }
+    }
+
+    /// The left panel: the palette, or the avatar picker and sites panel (its "Sites" tab),
+    /// so calibrating sites leaves the centre to the preview.
+    pub(super) fn left_panel(&mut self, ui: &mut egui::Ui) {
+        let sites = self.sites.is_shown();
+        ui.horizontal(|ui| {
+            if ui
+                .selectable_label(!sites, egui::RichText::new("Palette").heading())
+                .clicked()
+            {
+                self.sites.set_shown(false);
+            }
+            if ui
+                .selectable_label(sites, egui::RichText::new("Sites").heading())
+                .on_hover_text("the avatar and its significant sites, to calibrate them")
+                .clicked()
+            {
+                self.sites.set_shown(true);
+            }
+        });
+        if self.sites.is_shown() {
+            self.draw_sites_panel(ui);
+        } else {
+            self.palette_panel(ui);
+        }
+    }
+
+    /// The avatar picker and the sites panel, and what they ask for.
+    fn draw_sites_panel(&mut self, ui: &mut egui::Ui) {
+        if let Some(action) = self.sites.show(ui, &mut self.avatar, &self.avatar_library) {
+            self.handle_sites_action(action);
+        }
+    }
+
+    /// Arrow keys nudge the selected site while the sites panel is active (each press one
+    /// undo step).
+    pub(super) fn handle_site_keys(&mut self, ctx: &egui::Context) {
+        if let Some(delta) = self.sites.keyboard_nudge(ctx, &self.avatar)
+            && let Some(site) = self.avatar.highlighted_site().map(str::to_owned)
+        {
+            self.avatar.seal_edits();
+            let nudged = self.avatar.nudge_site(&site, delta);
+            self.avatar.seal_edits();
+            self.sites
+                .set_problem(nudged.err().map(|error| error.to_string()));
         }
     }
 

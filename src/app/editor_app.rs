@@ -252,38 +252,29 @@ impl EditorApp {
             let duration = self.preview.performance().animation().duration();
             self.preview.transport_mut().toggle_play(duration);
         }
-        if text_box_focused {
-            // The text box's own undo.
-        } else if self.sites.is_active(ctx) {
+        if !text_box_focused {
             let redo = ctx
                 .input_mut(|i| i.consume_shortcut(&REDO) || i.consume_shortcut(&REDO_ALTERNATIVE));
             let undo = !redo && ctx.input_mut(|i| i.consume_shortcut(&UNDO));
-            if redo {
-                self.avatar.redo();
-            }
-            if undo {
-                self.avatar.undo();
-            }
-        } else {
-            let redo = ctx
-                .input_mut(|i| i.consume_shortcut(&REDO) || i.consume_shortcut(&REDO_ALTERNATIVE));
-            let undo = !redo && ctx.input_mut(|i| i.consume_shortcut(&UNDO));
-            if redo {
-                self.session.current_mut().redo();
-            }
-            if undo {
-                self.session.current_mut().undo();
+            // After a click in the sites panel, undo is about site edits.
+            let sites = self.sites.is_active(ctx);
+            match (undo, redo, sites) {
+                (true, _, true) => {
+                    self.avatar.undo();
+                }
+                (_, true, true) => {
+                    self.avatar.redo();
+                }
+                (true, _, false) => {
+                    self.session.current_mut().undo();
+                }
+                (_, true, false) => {
+                    self.session.current_mut().redo();
+                }
+                _ => {}
             }
         }
-        if let Some(delta) = self.sites.keyboard_nudge(ctx, &self.avatar)
-            && let Some(site) = self.avatar.highlighted_site().map(str::to_owned)
-        {
-            self.avatar.seal_edits();
-            let nudged = self.avatar.nudge_site(&site, delta);
-            self.avatar.seal_edits();
-            self.sites
-                .set_problem(nudged.err().map(|error| error.to_string()));
-        }
+        self.handle_site_keys(ctx);
         if ctx.input_mut(|i| i.consume_shortcut(&SAVE_AS)) {
             self.save_as_dialog();
         }
@@ -450,33 +441,7 @@ impl EditorApp {
         output.hovered_symbol
     }
 
-    /// The left panel: the palette, or the avatar picker and sites panel (its "Sites" tab),
-    /// so calibrating sites leaves the centre to the preview.
-    fn left_panel(&mut self, ui: &mut egui::Ui) {
-        let sites = self.sites.is_shown();
-        ui.horizontal(|ui| {
-            if ui
-                .selectable_label(!sites, egui::RichText::new("Palette").heading())
-                .clicked()
-            {
-                self.sites.set_shown(false);
-            }
-            if ui
-                .selectable_label(sites, egui::RichText::new("Sites").heading())
-                .on_hover_text("the avatar and its significant sites, to calibrate them")
-                .clicked()
-            {
-                self.sites.set_shown(true);
-            }
-        });
-        if self.sites.is_shown() {
-            self.draw_sites_panel(ui);
-        } else {
-            self.palette_panel(ui);
-        }
-    }
-
-    fn palette_panel(&mut self, ui: &mut egui::Ui) {
+    pub(super) fn palette_panel(&mut self, ui: &mut egui::Ui) {
         if let Some(symbol) = panels::palette::show(ui, &self.palette, &mut self.palette_query) {
             self.session
                 .current_mut()
@@ -526,12 +491,6 @@ impl EditorApp {
                 .current_mut()
                 .select(Selection::range(index..index + 1));
             ui.memory_mut(|m| m.request_focus(notation_field::field_id()));
-        }
-    }
-
-    fn draw_sites_panel(&mut self, ui: &mut egui::Ui) {
-        if let Some(action) = self.sites.show(ui, &mut self.avatar, &self.avatar_library) {
-            self.handle_sites_action(action);
         }
     }
 

@@ -1,8 +1,8 @@
 //! The sites panel: calibrate the current avatar's significant sites. The avatar picker on
 //! top; the sites listed in groups with a search by name or parent joint; the selected site
 //! (highlighted in the preview) edited numerically — parent joint, offset in mm with nudge
-//! buttons, outward normal; undo/redo, revert of the site or the avatar, save and save as a
-//! new avatar. Every edit goes through [`CurrentAvatar`], so the preview re-synthesizes at
+//! buttons and arrow keys, outward normal; undo/redo, revert of the site or the avatar, save
+//! and save as a new avatar. Every edit goes through [`CurrentAvatar`], so the preview re-synthesizes at
 //! once.
 
 use super::ERROR_COLOR;
@@ -16,7 +16,7 @@ use glam::Vec3;
 /// Millimetres per metre: offsets are stored in metres and edited in millimetres.
 const MM_PER_M: f32 = 1000.0;
 /// The nudge steps (mm): 1 mm is about the smallest correction one sees on the body at the
-/// preview's scale, 5 mm is a finger's half-breadth, for coarse moves.
+/// preview's scale; 5 mm, about a quarter of a finger's breadth, for coarse moves.
 pub const NUDGE_STEPS_MM: [f32; 2] = [1.0, 5.0];
 /// Drag speed of the offset fields: 0.1 mm per pointer pixel, the files' precision.
 const OFFSET_DRAG_SPEED: f64 = 0.1;
