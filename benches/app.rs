@@ -74,7 +74,12 @@ fn keystroke(c: &mut Criterion) {
     });
 }
 
-/// Keystroke → new animation ready: the edit as above, then what the preview does with it
+/// `hamrepeatfromstart`, typed after autobus's own repetition: the sign stays well-formed
+/// and gets one more repetition, so the keystroke really re-synthesizes (the insertion of
+/// `keystroke` above makes the sign an error, which the preview would not perform).
+const ANOTHER_REPETITION: &str = "\u{E0D8}";
+
+/// Keystroke → new animation ready: a well-formed edit, then what the preview does with it
 /// in the same frame (performer input from the session, synthesis, hand trajectories).
 fn keystroke_to_animation(c: &mut Criterion) {
     let text = autobus();
@@ -93,9 +98,11 @@ fn keystroke_to_animation(c: &mut Criterion) {
                     (session, performance, synthesizer)
                 },
                 |(mut session, mut performance, mut synthesizer)| {
-                    session.current_mut().replace_selection("\u{E0C6}");
+                    session.current_mut().replace_selection(ANOTHER_REPETITION);
                     let input = performable(&session, &PreviewSource::CurrentSign);
-                    performance.update(&avatar, 0, input, |a, s| synthesizer.perform(a, 0, s));
+                    let replaced =
+                        performance.update(&avatar, 0, input, |a, s| synthesizer.perform(a, 0, s));
+                    assert!(replaced, "the edit is well-formed and re-synthesized");
                     let trajectories = HandTrajectories::of(&avatar, performance.animation());
                     black_box((performance.generation(), trajectories))
                 },

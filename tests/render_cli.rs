@@ -98,7 +98,11 @@ fn first_two_starter_signs(dir: &Path) -> PathBuf {
         .nth(2)
         .expect("the starter lexicon has more than two signs")
         .0;
-    write(dir, "two.sigml", &format!("{}</sigml>\n", &starter[..third]))
+    write(
+        dir,
+        "two.sigml",
+        &format!("{}</sigml>\n", &starter[..third]),
+    )
 }
 
 #[test]

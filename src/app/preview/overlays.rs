@@ -15,7 +15,8 @@ pub struct Overlays {
     pub sites: bool,
     /// The target each hand is heading for, with a line from the hand to it.
     pub targets: bool,
-    /// The index fingertip and wrist paths of the sign at the playhead.
+    /// The index fingertip and wrist paths of the sign at the playhead (from its initial
+    /// posture on).
     pub paths: bool,
     /// The 60-point neutral-space grid.
     pub neutral_space: bool,
@@ -99,12 +100,23 @@ impl FrameContent<'_> {
     }
 }
 
-/// The frames of the sign being performed at `t` (from its start to its end), or every
-/// frame when the animation has no sign timings.
+/// The frames of the sign being performed at `t`, from its first target (the hands at its
+/// initial posture: the way there from rest or from the previous sign is not the sign's
+/// movement) to its end; every frame when the animation has no sign timings.
 pub fn sign_frames(animation: &Animation, t: f32) -> std::ops::RangeInclusive<usize> {
     let last = animation.frames().len() - 1;
     match animation.sign_at(t).or(animation.signs.first()) {
-        Some(sign) => animation.nearest_frame(sign.start)..=animation.nearest_frame(sign.end),
+        Some(sign) => {
+            let start = animation
+                .targets
+                .iter()
+                .filter(|mark| mark.sign == sign.index)
+                .map(|mark| mark.time)
+                .reduce(f32::min)
+                .unwrap_or(sign.start)
+                .clamp(sign.start, sign.end);
+            animation.nearest_frame(start)..=animation.nearest_frame(sign.end)
+        }
         None => 0..=last,
     }
 }
@@ -162,6 +174,21 @@ mod tests {
         }
         assert_eq!(sign_frames(&animation, 0.5), 0..=8);
         assert_eq!(sign_frames(&animation, 1.2), 10..=18);
+        // With a target, the path starts there: the approach from rest is not drawn.
+        let wrist = avatar.skeleton.joint("r_radiocarpal").unwrap();
+        animation.targets.push(crate::synth::TargetMark {
+            sign: 1,
+            side: crate::avatar::Side::Right,
+            time: 1.3,
+            position: glam::Vec3::ZERO,
+            hand_joint: wrist,
+            hand_offset: glam::Vec3::ZERO,
+            hand_rotation: None,
+            wanted_distance: 0.0,
+            label: String::new(),
+        });
+        assert_eq!(sign_frames(&animation, 1.2), 13..=18);
+        assert_eq!(sign_frames(&animation, 0.5), 0..=8);
         animation.signs.clear();
         assert_eq!(sign_frames(&animation, 1.2), 0..=20);
     }

@@ -185,10 +185,12 @@ impl Preview {
             (ui.available_height() - CONTROLS_HEIGHT - warnings_height).max(MIN_VIEW_HEIGHT);
         let rect =
             egui::Rect::from_min_size(ui.cursor().min, egui::vec2(ui.available_width(), height));
-        let output = self.viewport.show(ui, rect, render_state, &content, key);
+        let playing = self.transport.is_playing() && animation.duration() > 0.0;
+        let output = self
+            .viewport
+            .show(ui, rect, render_state, &content, key, playing);
         self.hovered_site = output.hovered_site;
-        let moving = self.transport.is_playing() && animation.duration() > 0.0;
-        if output.interacting || moving {
+        if output.interacting || playing {
             ui.ctx().request_repaint();
         }
         ui.add_space(4.0);

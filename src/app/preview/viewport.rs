@@ -20,11 +20,39 @@ const SITE_HOVER_RADIUS: f32 = 7.0;
 /// The preset the preview opens with: the interlocutor's view.
 pub const INITIAL_PRESET: CameraPreset = CameraPreset::Front;
 
-/// What the GPU side holds between frames.
-struct GpuView {
+/// A renderer at one multisample count and its target.
+struct Pass {
     renderer: SceneRenderer,
     target: Option<OffscreenTarget>,
+}
+
+/// What the GPU side holds between frames: the multisampled pass for still frames and, when
+/// the adapter multisamples, a single-sample pass for frames in motion (playing, orbiting):
+/// on a software rasteriser 4× MSAA costs about 2.2× (docs/performance.md), which would hold
+/// a large view under 30 fps, and the jagged edges are not seen in motion.
+struct GpuView {
+    passes: Vec<Pass>,
     texture: Option<egui::TextureId>,
+    /// Which pass's target the texture shows.
+    showing: Option<usize>,
+}
+
+impl GpuView {
+    fn new(device: &wgpu::Device, adapter: &wgpu::Adapter) -> GpuView {
+        let samples = gpu::supported_sample_count(adapter);
+        let counts: &[u32] = if samples > 1 { &[samples, 1] } else { &[1] };
+        GpuView {
+            passes: counts
+                .iter()
+                .map(|&count| Pass {
+                    renderer: SceneRenderer::new(device, count),
+                    target: None,
+                })
+                .collect(),
+            texture: None,
+            showing: None,
+        }
+    }
 }
 
 /// What a frame shows besides the camera and size: an unchanged key, camera and size mean
@@ -49,7 +77,7 @@ pub struct Viewport {
     preset: CameraPreset,
     framing: Option<(u64, Framing)>,
     gpu: Option<GpuView>,
-    drawn: Option<(FrameKey, OrbitCamera, (u32, u32))>,
+    drawn: Option<(FrameKey, OrbitCamera, (u32, u32), usize)>,
     /// Why the view cannot render, once it has failed (shown instead of the image).
     failure: Option<String>,
 }
@@ -114,7 +142,8 @@ impl Viewport {
     }
 
     /// Draws the view into `rect`: handles camera input, renders `content` when it or the
-    /// camera changed, shows the image, and names the hovered site.
+    /// camera changed (without multisampling while `playing` or while the camera moves),
+    /// shows the image, and names the hovered site.
     pub fn show(
         &mut self,
         ui: &mut Ui,
@@ -122,6 +151,7 @@ impl Viewport {
         render_state: Option<&egui_wgpu::RenderState>,
         content: &FrameContent<'_>,
         key: FrameKey,
+        playing: bool,
     ) -> ViewportOutput {
         let aspect = rect.width().max(1.0) / rect.height().max(1.0);
         let framing = self.framing(content.avatar, key.avatar_revision);
@@ -176,7 +206,14 @@ impl Viewport {
                     ui.visuals().weak_text_color(),
                 );
             }
-            Some(state) => match self.render(ui, rect, state, content, key, camera) {
+            Some(state) => match self.render(
+                ui,
+                rect,
+                state,
+                content,
+                (key, camera),
+                playing || output.interacting,
+            ) {
                 Ok(texture) => {
                     painter.image(
                         texture,
@@ -208,15 +245,16 @@ impl Viewport {
         output
     }
 
-    /// Renders when the content, the camera or the size changed; returns the texture.
+    /// Renders when the content, the camera, the size or the motion changed; returns the
+    /// texture.
     fn render(
         &mut self,
         ui: &Ui,
         rect: Rect,
         state: &egui_wgpu::RenderState,
         content: &FrameContent<'_>,
-        key: FrameKey,
-        camera: OrbitCamera,
+        (key, camera): (FrameKey, OrbitCamera),
+        moving: bool,
     ) -> Result<egui::TextureId, String> {
         if let Some(failure) = &self.failure {
             return Err(failure.clone());
@@ -226,19 +264,23 @@ impl Viewport {
             (rect.width() * pixels_per_point).round().max(1.0) as u32,
             (rect.height() * pixels_per_point).round().max(1.0) as u32,
         );
-        let gpu = self.gpu.get_or_insert_with(|| GpuView {
-            renderer: SceneRenderer::new(
-                &state.device,
-                gpu::supported_sample_count(&state.adapter),
-            ),
-            target: None,
-            texture: None,
-        });
-        if gpu.target.as_ref().is_none_or(|t| t.size() != size) {
-            let target = gpu
+        let gpu = self
+            .gpu
+            .get_or_insert_with(|| GpuView::new(&state.device, &state.adapter));
+        let index = if moving { gpu.passes.len() - 1 } else { 0 };
+        let pass = &mut gpu.passes[index];
+        let resized = pass.target.as_ref().is_none_or(|t| t.size() != size);
+        if resized {
+            let target = pass
                 .renderer
                 .create_target(&state.device, size.0, size.1)
                 .map_err(|e| e.to_string())?;
+            pass.target = Some(target);
+        }
+        let Some(target) = pass.target.as_ref() else {
+            return Err("no render target".to_owned());
+        };
+        if resized || gpu.showing != Some(index) {
             let mut egui_renderer = state.renderer.write();
             match gpu.texture {
                 Some(id) => egui_renderer.update_egui_texture_from_wgpu_texture(
@@ -255,16 +297,16 @@ impl Viewport {
                     ));
                 }
             }
-            gpu.target = Some(target);
+            gpu.showing = Some(index);
             self.drawn = None;
         }
-        let (Some(target), Some(texture)) = (gpu.target.as_ref(), gpu.texture) else {
-            return Err("no render target".to_owned());
+        let Some(texture) = gpu.texture else {
+            return Err("no texture".to_owned());
         };
-        let drawn = (key, camera, size);
+        let drawn = (key, camera, size, index);
         if self.drawn.as_ref() != Some(&drawn) {
             let scene = content.scene();
-            let rendered = gpu.renderer.render(
+            let rendered = pass.renderer.render(
                 &state.device,
                 &state.queue,
                 target,
