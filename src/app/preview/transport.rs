@@ -11,8 +11,9 @@ pub const MAX_SPEED: f32 = 2.0;
 /// second lets the viewer see where the sign ends before the hands jump back to rest.
 pub const LOOP_HOLD: f32 = 0.5;
 /// Longest frame interval the playhead advances by at once (s): after a stall (a dialog, a
-/// slow frame) the animation continues instead of jumping ahead.
-pub const MAX_STEP: f32 = 0.1;
+/// file being read) the animation continues instead of jumping ahead, while a slow renderer
+/// down to 4 frames per second still plays in real time.
+pub const MAX_STEP: f32 = 0.25;
 
 /// Play state of the preview.
 #[derive(Clone, Copy, Debug, PartialEq)]
