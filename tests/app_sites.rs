@@ -503,3 +503,58 @@ fn editing_the_nose_site_changes_the_pose_the_preview_performs() {
         tip_after - tip_before
     );
 }
+
+#[test]
+fn clicking_a_site_in_the_preview_selects_it_for_the_arrow_keys() {
+    let mut harness = editor();
+    click(&mut harness, "Overlays");
+    harness
+        .get_by_role_and_label(egui::accesskit::Role::CheckBox, "Sites")
+        .click();
+    harness.run();
+    harness.key_press(Key::Escape);
+    harness.run();
+    // Somewhere in the view the pointer meets a site's dot: scan rows from the top.
+    let top = harness.get_by_label("Front").rect().bottom();
+    let bottom = harness.get_by_label("|< Frame").rect().top();
+    let left = harness.get_by_label("|< Frame").rect().left();
+    let mut found = None;
+    'scan: for row in 0..((bottom - top) / 10.0) as usize {
+        for column in 0..160 {
+            let at = egui::pos2(left + 4.0 * column as f32, top + 10.0 * row as f32);
+            harness.hover_at(at);
+            harness.step();
+            if let Some(site) = harness.state().preview().hovered_site() {
+                found = Some((at, site.to_owned()));
+                break 'scan;
+            }
+        }
+    }
+    let (at, site) = found.expect("a site under the pointer somewhere in the view");
+    harness.event(egui::Event::PointerButton {
+        pos: at,
+        button: egui::PointerButton::Primary,
+        pressed: true,
+        modifiers: Modifiers::NONE,
+    });
+    harness.step();
+    harness.event(egui::Event::PointerButton {
+        pos: at,
+        button: egui::PointerButton::Primary,
+        pressed: false,
+        modifiers: Modifiers::NONE,
+    });
+    harness.run();
+    assert_eq!(
+        harness.state().current_avatar().highlighted_site(),
+        Some(site.as_str())
+    );
+    let before = offset_of(&harness, &site);
+    harness.key_press(Key::ArrowUp);
+    harness.run();
+    let moved = offset_of(&harness, &site) - before;
+    assert!(
+        (moved - Vec3::new(0.0, 0.001, 0.0)).length() < 1e-6,
+        "{moved}"
+    );
+}

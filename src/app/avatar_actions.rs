@@ -149,6 +149,20 @@ impl EditorApp {
         }
     }
 
+    /// A click on a site's dot in the preview (the Sites overlay names the one under the
+    /// pointer) selects that site in the sites panel, which opens and takes the arrow keys, so
+    /// the site can be nudged while looking at it.
+    pub(super) fn select_site_clicked_in_preview(&mut self, ctx: &egui::Context) {
+        let Some(site) = self.preview().hovered_site().map(str::to_owned) else {
+            return;
+        };
+        if ctx.input(|i| i.pointer.primary_clicked()) {
+            self.avatar.highlight(Some(&site));
+            self.sites.set_shown(true);
+            self.sites.activate();
+        }
+    }
+
     /// The Avatar menu: the avatars, open a file, save, save as new, revert, the sites panel.
     pub(super) fn avatar_menu(&mut self, ui: &mut egui::Ui) {
         ui.menu_button("Avatar", |ui| {

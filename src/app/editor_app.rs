@@ -597,6 +597,7 @@ impl eframe::App for EditorApp {
             .show(ui, |ui| self.signs_panel(ui));
         let render_state = frame.wgpu_render_state();
         egui::CentralPanel::default().show(ui, |ui| self.central_panel(ui, hovered, render_state));
+        self.select_site_clicked_in_preview(&ctx);
 
         self.confirm_discard(&ctx);
         self.show_file_drop_hint(&ctx);

@@ -75,6 +75,12 @@ impl SitesPanel {
         self.active &= shown;
     }
 
+    /// Makes the panel take undo and the arrow keys until the next click elsewhere (a site
+    /// picked in the preview).
+    pub fn activate(&mut self) {
+        self.active = self.shown;
+    }
+
     /// The problem shown in red (a refused edit, a file that failed to load).
     pub fn problem(&self) -> Option<&str> {
         self.problem.as_deref()
@@ -107,7 +113,7 @@ impl SitesPanel {
     pub fn keyboard_nudge(&self, ctx: &egui::Context, current: &CurrentAvatar) -> Option<Vec3> {
         if !self.is_active(ctx)
             || current.highlighted_site().is_none()
-            || ctx.egui_wants_keyboard_input()
+            || ctx.text_edit_focused()
         {
             return None;
         }
