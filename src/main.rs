@@ -39,6 +39,8 @@ enum Command {
     Avatar(cli::avatar::AvatarArgs),
     /// Import, export, list and search lexicon databases.
     Lexicon(cli::lexicon::LexiconArgs),
+    /// Render the avatar performing the signs to PNG (one time, or every frame).
+    Render(cli::render::RenderArgs),
 }
 
 fn main() -> ExitCode {
@@ -50,6 +52,7 @@ fn main() -> ExitCode {
         Some(Command::Animate(animate)) => cli::animate::run(&animate),
         Some(Command::Avatar(command)) => cli::avatar::run(command),
         Some(Command::Lexicon(lexicon)) => cli::lexicon::run(&lexicon),
+        Some(Command::Render(render)) => cli::render::run(&render),
     };
     match outcome {
         Ok(status) => status.into(),

@@ -3,17 +3,21 @@
 //!
 //! Layout: menu bar; the notation field across the top; the palette on the left; the signs of
 //! the file on the right, under the lexicon panel and above the SiGML tree; the problems list at
-//! the bottom; the centre shows the symbol explanation and the sign's structure (the 3D preview
-//! takes it over when the renderer lands).
+//! the bottom; the centre shows the symbol explanation over the live 3D preview. The left
+//! panel's "Sites" tab swaps the palette for the avatar picker and the sites panel.
 
+use super::avatar_state::CurrentAvatar;
 use super::fonts;
 use super::palette::Palette;
 use super::panels::lexicon::{LexiconAction, LexiconPanel};
 use super::panels::notation_field::{self, NameEntry};
 use super::panels::signs::SignsAction;
+use super::panels::sites::SitesPanel;
 use super::panels::{self, ERROR_COLOR};
+use super::preview::{Preview, PreviewAction, PreviewSource};
 use super::selection::Selection;
 use super::session::Session;
+use crate::avatar::AvatarLibrary;
 use crate::notation::{Diagnostic, Severity, names};
 use egui::{Id, Key, KeyboardShortcut, Modifiers};
 use std::path::PathBuf;
@@ -23,6 +27,9 @@ use std::path::PathBuf;
 pub struct EditorOptions {
     /// Close the window after this many frames (for the window smoke test in CI).
     pub exit_after_frames: Option<u64>,
+    /// Start the preview playing (and looping). The program sets it; tests leave it off so
+    /// the editor settles (`Harness::run`) and they drive the transport themselves.
+    pub autoplay: bool,
 }
 
 /// A message in the status bar: what the last file operation did.
@@ -37,6 +44,8 @@ pub(super) struct StatusMessage {
 pub(super) enum PendingDiscard {
     Open(PathBuf),
     NewFile,
+    /// Switch to another avatar, discarding unsaved avatar edits.
+    SwitchAvatar(crate::avatar::AvatarSource),
     Quit,
 }
 
@@ -74,6 +83,12 @@ pub struct EditorApp {
     /// The manual elements highlighted in the SiGML tree last frame (to scroll when it moves).
     tree_highlight: std::ops::Range<usize>,
     pub(super) lexicon: LexiconPanel,
+    /// The avatar the preview performs on and the sites panel calibrates.
+    pub(super) avatar: CurrentAvatar,
+    /// Where avatar names are looked up (the picker's list).
+    pub(super) avatar_library: AvatarLibrary,
+    pub(super) sites: SitesPanel,
+    preview: Preview,
 }
 
 impl EditorApp {
@@ -81,6 +96,8 @@ impl EditorApp {
     pub fn new(ctx: &egui::Context, session: Session, options: EditorOptions) -> EditorApp {
         fonts::install(ctx);
         ctx.memory_mut(|m| m.request_focus(notation_field::field_id()));
+        let avatar = CurrentAvatar::default();
+        let preview = Preview::new(avatar.avatar(), options.autoplay);
         EditorApp {
             session,
             palette: Palette::default_palette(),
@@ -95,7 +112,28 @@ impl EditorApp {
             title: String::new(),
             tree_highlight: 0..0,
             lexicon: LexiconPanel::default(),
+            avatar,
+            avatar_library: AvatarLibrary::default(),
+            sites: SitesPanel::default(),
+            preview,
         }
+    }
+
+    /// The live preview (what it performs, the animation, the playhead).
+    pub fn preview(&self) -> &Preview {
+        &self.preview
+    }
+
+    /// The preview's overlay switches (what the Overlays menu toggles).
+    pub fn preview_overlays_mut(&mut self) -> &mut crate::app::preview::Overlays {
+        self.preview.overlays_mut()
+    }
+
+    /// Makes the preview play `source`: [`PreviewSource::Sequence`] for several signs one
+    /// after another (the lexicon panel's multi-selection), [`PreviewSource::CurrentSign`]
+    /// to return to the edited sign.
+    pub fn set_preview_source(&mut self, source: PreviewSource) {
+        self.preview.set_source(source);
     }
 
     /// Shows the lexicon panel on what opening a lexicon gave (the lexicon, or why it could
@@ -179,6 +217,16 @@ impl EditorApp {
         });
     }
 
+    /// The current avatar (what the preview synthesizes with and the sites panel edits).
+    pub fn current_avatar(&self) -> &CurrentAvatar {
+        &self.avatar
+    }
+
+    /// The current avatar, to edit or switch it.
+    pub fn current_avatar_mut(&mut self) -> &mut CurrentAvatar {
+        &mut self.avatar
+    }
+
     /// The signs being edited.
     pub fn session(&self) -> &Session {
         &self.session
@@ -197,18 +245,36 @@ impl EditorApp {
                 || id == panels::palette::search_id()
                 || id == panels::lexicon::search_id()
                 || id == panels::lexicon::rename_id()
+                || id == panels::sites::search_id()
         });
+        let typing = text_box_focused || ctx.memory(|m| m.has_focus(notation_field::field_id()));
+        if !typing && ctx.input_mut(|i| i.consume_key(Modifiers::NONE, Key::Space)) {
+            let duration = self.preview.performance().animation().duration();
+            self.preview.transport_mut().toggle_play(duration);
+        }
         if !text_box_focused {
             let redo = ctx
                 .input_mut(|i| i.consume_shortcut(&REDO) || i.consume_shortcut(&REDO_ALTERNATIVE));
             let undo = !redo && ctx.input_mut(|i| i.consume_shortcut(&UNDO));
-            if redo {
-                self.session.current_mut().redo();
-            }
-            if undo {
-                self.session.current_mut().undo();
+            // After a click in the sites panel, undo is about site edits.
+            let sites = self.sites.is_active(ctx);
+            match (undo, redo, sites) {
+                (true, _, true) => {
+                    self.avatar.undo();
+                }
+                (_, true, true) => {
+                    self.avatar.redo();
+                }
+                (true, _, false) => {
+                    self.session.current_mut().undo();
+                }
+                (_, true, false) => {
+                    self.session.current_mut().redo();
+                }
+                _ => {}
             }
         }
+        self.handle_site_keys(ctx);
         if ctx.input_mut(|i| i.consume_shortcut(&SAVE_AS)) {
             self.save_as_dialog();
         }
@@ -234,7 +300,7 @@ impl EditorApp {
         }
     }
 
-    /// Keeps the window title on the file name and its modified state.
+    /// Keeps the window title on the file name and its modified state, and the avatar's.
     fn update_title(&mut self, ctx: &egui::Context) {
         let file = self
             .session
@@ -245,7 +311,13 @@ impl EditorApp {
                 |name| name.to_string_lossy().into_owned(),
             );
         let modified = if self.session.is_modified() { " *" } else { "" };
-        let title = format!("{file}{modified} - signloom");
+        // Unsaved site calibration shows too: it is lost on quitting just like unsaved signs.
+        let avatar = if self.avatar.is_modified() {
+            format!(" (avatar {} *)", self.avatar.avatar().name)
+        } else {
+            String::new()
+        };
+        let title = format!("{file}{modified}{avatar} - signloom");
         if title != self.title {
             ctx.send_viewport_cmd(egui::ViewportCommand::Title(title.clone()));
             self.title = title;
@@ -316,6 +388,7 @@ impl EditorApp {
                     self.session.add_sign();
                 }
             });
+            self.avatar_menu(ui);
             ui.separator();
             self.status_line(ui);
         });
@@ -368,8 +441,7 @@ impl EditorApp {
         output.hovered_symbol
     }
 
-    fn palette_panel(&mut self, ui: &mut egui::Ui) {
-        ui.heading("Palette");
+    pub(super) fn palette_panel(&mut self, ui: &mut egui::Ui) {
         if let Some(symbol) = panels::palette::show(ui, &self.palette, &mut self.palette_query) {
             self.session
                 .current_mut()
@@ -441,13 +513,40 @@ impl EditorApp {
         }
     }
 
-    fn central_panel(&mut self, ui: &mut egui::Ui, hovered: Option<usize>) {
+    fn central_panel(
+        &mut self,
+        ui: &mut egui::Ui,
+        hovered: Option<usize>,
+        render_state: Option<&egui_wgpu::RenderState>,
+    ) {
+        // After the other panels, so this frame's edits are performed in this frame.
+        let elapsed = ui.input(|i| i.stable_dt);
+        self.preview.update(
+            &self.session,
+            self.avatar.avatar(),
+            self.avatar.revision(),
+            elapsed,
+        );
         let doc = self.session.current();
         let explained = hovered.or_else(|| doc.selection().focused_symbol(doc.len()));
         if let Some(index) = panels::structure::show(ui, doc, explained) {
             self.session
                 .current_mut()
                 .select(Selection::range(index..index + 1));
+            ui.memory_mut(|m| m.request_focus(notation_field::field_id()));
+        }
+        ui.separator();
+        let action = self.preview.show(
+            ui,
+            render_state,
+            self.avatar.avatar(),
+            self.avatar.revision(),
+            self.avatar.highlighted_site(),
+        );
+        if let Some(PreviewAction::SelectSpan(span)) = action {
+            self.session
+                .current_mut()
+                .select(Selection::range(span.start..span.end));
             ui.memory_mut(|m| m.request_focus(notation_field::field_id()));
         }
     }
@@ -468,7 +567,7 @@ fn gloss_id() -> Id {
 }
 
 impl eframe::App for EditorApp {
-    fn ui(&mut self, ui: &mut egui::Ui, _frame: &mut eframe::Frame) {
+    fn ui(&mut self, ui: &mut egui::Ui, frame: &mut eframe::Frame) {
         let ctx = ui.ctx().clone();
         self.count_frame(&ctx);
         self.handle_close_request(&ctx);
@@ -491,12 +590,14 @@ impl eframe::App for EditorApp {
         egui::Panel::left("palette")
             .resizable(true)
             .default_size(PALETTE_PANEL_WIDTH)
-            .show(ui, |ui| self.palette_panel(ui));
+            .show(ui, |ui| self.left_panel(ui));
         egui::Panel::right("signs")
             .resizable(true)
             .default_size(SIGNS_PANEL_WIDTH)
             .show(ui, |ui| self.signs_panel(ui));
-        egui::CentralPanel::default().show(ui, |ui| self.central_panel(ui, hovered));
+        let render_state = frame.wgpu_render_state();
+        egui::CentralPanel::default().show(ui, |ui| self.central_panel(ui, hovered, render_state));
+        self.select_site_clicked_in_preview(&ctx);
 
         self.confirm_discard(&ctx);
         self.show_file_drop_hint(&ctx);
