@@ -162,6 +162,7 @@ fn preview_frame(c: &mut Criterion) {
                     time,
                     overlays: Overlays::default(),
                     highlighted_site: Some("nose"),
+                    preset: CameraPreset::Front,
                 };
                 renderer
                     .render(

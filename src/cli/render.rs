@@ -1,7 +1,8 @@
 //! `signloom render INPUT [--avatar NAME|PATH] (--time SECONDS | --frames DIR) [--size WxH]
 //! -o OUT.png`: the avatar performing INPUT (every sign, as one continuous sequence, as in
 //! the editor), drawn by the preview's renderer without a window (lavapipe on machines
-//! without a GPU), from the front preset, as one PNG at a time or as every frame.
+//! without a GPU), from the front preset (or `--view side|top|signer`), as one PNG at a time
+//! or as every frame.
 //!
 //! With `--frames DIR`, frame `i` (at the animation's frame rate) is written to
 //! `DIR/STEM-iiii.png`, STEM being OUT.png's file stem (`-o walk.png` → `walk-0000.png`, …).
@@ -15,7 +16,7 @@ use anyhow::{Context, bail};
 use signloom::app::WINDOW_SIZE;
 use signloom::avatar::{AvatarLibrary, Pose};
 use signloom::phonology::SignSpec;
-use signloom::render::avatar_scene::{body_scene, framing};
+use signloom::render::avatar_scene::{body_scene, body_scene_for, framing};
 use signloom::render::{CameraPreset, HeadlessRenderer, OrbitCamera, RenderStyle};
 use signloom::sigml::{self, SignBody};
 use signloom::synth::perform::{PerformOptions, SignInput, perform};
@@ -40,9 +41,36 @@ pub struct RenderArgs {
     /// Image size in pixels (default: the editor window's, 1280x800).
     #[arg(long, value_name = "WxH", value_parser = parse_size)]
     pub size: Option<(u32, u32)>,
+    /// The camera preset (an extension of the docs/cli.md form).
+    #[arg(long, value_enum, default_value_t = View::Front)]
+    pub view: View,
     /// The PNG file (with --frames: its stem names the frames).
     #[arg(short, long, value_name = "OUT.png")]
     pub output: PathBuf,
+}
+
+/// The camera presets, as the editor's View buttons.
+#[derive(Clone, Copy, Debug, PartialEq, Eq, clap::ValueEnum)]
+pub enum View {
+    /// Facing the signer.
+    Front,
+    /// From the signer's right.
+    Side,
+    /// From above.
+    Top,
+    /// Over the signer's right shoulder.
+    Signer,
+}
+
+impl View {
+    fn preset(self) -> CameraPreset {
+        match self {
+            View::Front => CameraPreset::Front,
+            View::Side => CameraPreset::Side,
+            View::Top => CameraPreset::Top,
+            View::Signer => CameraPreset::SignerView,
+        }
+    }
 }
 
 /// A time on the animation's axis: a finite number of seconds, not negative.
@@ -101,12 +129,17 @@ pub fn run(args: &RenderArgs) -> anyhow::Result<Status> {
     let rest_world = avatar.skeleton.forward_kinematics(&rest);
     let framed = framing(&avatar, &rest_world, &body_scene(&avatar, &rest_world))
         .context("the avatar has no body to frame")?;
-    let camera = OrbitCamera::preset(CameraPreset::Front, &framed, width as f32 / height as f32);
+    let camera = OrbitCamera::preset(args.view.preset(), &framed, width as f32 / height as f32);
     let style = RenderStyle::default();
     let mut render_at = |t: f32, path: &Path| -> anyhow::Result<()> {
         let world = avatar.skeleton.forward_kinematics(&animation.sample(t));
-        let image =
-            renderer.render(&body_scene(&avatar, &world), &camera, &style, width, height)?;
+        let image = renderer.render(
+            &body_scene_for(&avatar, &world, args.view.preset()),
+            &camera,
+            &style,
+            width,
+            height,
+        )?;
         image
             .save(path)
             .with_context(|| format!("cannot write {}", path.display()))

@@ -3,7 +3,7 @@
 //! knows the avatar types.
 
 use crate::avatar::{Avatar, BodyPart, Pose, Shape as BodyShape, Side, WorldPose};
-use crate::render::camera::Framing;
+use crate::render::camera::{CameraPreset, Framing};
 use crate::render::colour::Colour;
 use crate::render::scene::{OverlayLayer, Scene, Shape};
 use glam::Vec3;
@@ -204,6 +204,38 @@ pub fn body_scene(avatar: &Avatar, world: &WorldPose) -> Scene {
     }
 }
 
+/// The joint that carries the head's parts (cranium, jaw, nose, ears) and the eyes.
+const HEAD_JOINT: &str = "skullbase";
+/// The neck's part, left out with the head in the signer's view (it is right under the eye).
+const NECK_PART: &str = "neck";
+
+/// The body as seen from `preset`: in the signer's own view the head and neck are left out
+/// — the signer does not see them, and the eye of that view is inside the head — otherwise
+/// [`body_scene`].
+pub fn body_scene_for(avatar: &Avatar, world: &WorldPose, preset: CameraPreset) -> Scene {
+    if preset != CameraPreset::SignerView {
+        return body_scene(avatar, world);
+    }
+    let head = avatar.skeleton.joint(HEAD_JOINT);
+    Scene {
+        shapes: avatar
+            .geometry
+            .parts()
+            .iter()
+            .filter(|part| Some(part.joint) != head && part.name != NECK_PART)
+            .map(|part| posed_shape(part, world))
+            .chain(
+                avatar
+                    .geometry
+                    .parts()
+                    .iter()
+                    .filter_map(|part| palm_surface(part, world)),
+            )
+            .collect(),
+        overlays: Vec::new(),
+    }
+}
+
 /// The avatar in `pose` with its sites: the body lit and depth-tested, the sites as
 /// depth-tested dots.
 pub fn scene_from_pose(avatar: &Avatar, pose: &Pose) -> Scene {
@@ -260,6 +292,29 @@ mod tests {
             let towards_midline = ((min + max) * 0.5 - palm_centre).dot(-side.lateral());
             assert!(towards_midline > 0.01, "{name}: {towards_midline}");
         }
+    }
+
+    #[test]
+    fn the_signers_view_leaves_the_head_out() {
+        let avatar = default_avatar();
+        let world = avatar
+            .skeleton
+            .forward_kinematics(&Pose::rest(&avatar.skeleton));
+        let front = body_scene_for(&avatar, &world, CameraPreset::Front);
+        let own = body_scene_for(&avatar, &world, CameraPreset::SignerView);
+        let head_parts = avatar
+            .geometry
+            .parts()
+            .iter()
+            .filter(|p| p.name == "cranium" || p.name == "jaw" || p.name == "nose")
+            .count();
+        assert_eq!(head_parts, 3);
+        assert!(own.shapes.len() + head_parts + EYE_SITES.len() <= front.shapes.len());
+        let top_of = |scene: &Scene| scene.shape_bounds().unwrap().1.y;
+        assert!(
+            top_of(&own) < top_of(&front) - 0.1,
+            "no head above the shoulders"
+        );
     }
 
     #[test]

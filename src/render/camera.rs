@@ -31,17 +31,13 @@ const DISTANCE_RANGE: (f32, f32) = (0.05, 50.0);
 /// tables); used to place the signer's eyes when only a bounding box is known.
 pub const HEAD_TOP_TO_EYES: f32 = 0.12;
 /// Signer's view: the looked-at point relative to the signer's eyes, metres: the centre of
-/// the signing space, 35 cm below the eyes (chest height) and 30 cm in front of them.
-const SIGNER_VIEW_TARGET_FROM_EYES: Vec3 = Vec3::new(0.0, -0.35, 0.30);
-/// Signer's view: the eye swings 26° (0.45 rad) from straight behind towards the signer's
-/// right, so the line of sight passes beside the head, over the right shoulder.
-const SIGNER_VIEW_YAW_FROM_BEHIND: f32 = 0.45;
-/// Signer's view: elevation of the eye above the target (35°), which puts it level with
-/// the top of the head, looking down at the hands as the signer does.
-const SIGNER_VIEW_PITCH: f32 = 35.0 * PI / 180.0;
-/// Signer's view: orbit distance, metres: 0.75 m puts the eye about 15 cm behind the
-/// back of the head, close enough for the hands to fill the view.
-const SIGNER_VIEW_DISTANCE: f32 = 0.75;
+/// the signing space in front of the chest, 40 cm below the eyes and 30 cm in front of them.
+const SIGNER_VIEW_TARGET_FROM_EYES: Vec3 = Vec3::new(0.0, -0.40, 0.30);
+/// Signer's view: where the eye is relative to the signer's eyes, metres: 20 cm above and
+/// 5 cm behind them, over the head (which this view does not draw), so the view is nearly
+/// the signer's own — looking steeply down at the hands, shoulders at the edges — and the
+/// chest, which hides a hand held against it from eye height, stays out of the way.
+const SIGNER_VIEW_EYE_FROM_EYES: Vec3 = Vec3::new(0.0, 0.20, -0.05);
 
 /// A camera that orbits a target point.
 #[derive(Clone, Copy, Debug, PartialEq)]
@@ -67,8 +63,8 @@ pub enum CameraPreset {
     Side,
     /// From above, the signer's front at the bottom of the image.
     Top,
-    /// Over the signer's right shoulder, looking where the signer looks: left and right
-    /// as the signer has them.
+    /// The signer's own view, from just behind the eyes, looking down at the signing space:
+    /// left and right as the signer has them (the head is not drawn in it).
     SignerView,
 }
 
@@ -111,11 +107,14 @@ impl OrbitCamera {
     /// (width / height).
     pub fn preset(preset: CameraPreset, framing: &Framing, aspect: f32) -> Self {
         if preset == CameraPreset::SignerView {
+            let target = framing.signer_eyes + SIGNER_VIEW_TARGET_FROM_EYES;
+            let backward = SIGNER_VIEW_EYE_FROM_EYES - SIGNER_VIEW_TARGET_FROM_EYES;
+            let direction = backward.normalize();
             return OrbitCamera {
-                target: framing.signer_eyes + SIGNER_VIEW_TARGET_FROM_EYES,
-                yaw: PI + SIGNER_VIEW_YAW_FROM_BEHIND,
-                pitch: SIGNER_VIEW_PITCH,
-                distance: SIGNER_VIEW_DISTANCE,
+                target,
+                yaw: direction.x.atan2(direction.z),
+                pitch: direction.y.asin(),
+                distance: backward.length(),
                 vertical_fov: SIGNER_VIEW_VERTICAL_FOV,
             };
         }
@@ -237,19 +236,23 @@ mod tests {
     }
 
     #[test]
-    fn signer_view_looks_over_the_right_shoulder_at_the_hands() {
+    fn signer_view_looks_from_the_signers_eyes_down_at_the_hands() {
         let framing = framing();
         let camera = OrbitCamera::preset(CameraPreset::SignerView, &framing, 1.0);
         let eye = camera.eye();
         assert!(
-            eye.z < framing.signer_eyes.z - 0.1,
-            "behind the head: {eye}"
+            eye.distance(framing.signer_eyes) < 0.25,
+            "near the signer's eyes: {eye}"
         );
+        assert!(eye.z < framing.signer_eyes.z, "just behind them: {eye}");
+        assert!(eye.y > framing.signer_eyes.y, "above them: {eye}");
+        // The chest (20 cm below the eyes, 10 cm in front) is below the line of sight to
+        // the hands, so it cannot hide them.
+        let chest = framing.signer_eyes + Vec3::new(0.0, -0.3, 0.1);
         assert!(
-            eye.x < framing.signer_eyes.x - 0.1,
-            "to the signer's right: {eye}"
+            ndc(&camera, chest).y
+                < ndc(&camera, framing.signer_eyes + Vec3::new(0.0, -0.35, 0.35)).y
         );
-        assert!(eye.y > framing.signer_eyes.y, "above the eyes: {eye}");
         // Hands in front of the chest are in view, the right hand on the right of the image
         // as the signer sees it (+X is the signer's left).
         let right_hand = framing.signer_eyes + Vec3::new(-0.15, -0.35, 0.35);

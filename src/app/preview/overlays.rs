@@ -3,9 +3,10 @@
 //! playhead, the neutral-space grid, the site highlighted in the sites panel).
 
 use crate::avatar::{Avatar, WorldPose};
+use crate::render::CameraPreset;
 use crate::render::Scene;
 use crate::render::animation_overlays::{HandTrajectories, highlight_layer, target_layer};
-use crate::render::avatar_scene::{body_scene, neutral_space_layer, site_layer};
+use crate::render::avatar_scene::{body_scene_for, neutral_space_layer, site_layer};
 use crate::synth::Animation;
 
 /// The overlay switches, each shown as a checkbox above the preview.
@@ -67,13 +68,15 @@ pub struct FrameContent<'a> {
     pub overlays: Overlays,
     /// The site selected in the sites panel, if any.
     pub highlighted_site: Option<&'a str>,
+    /// The camera preset chosen (the signer's own view leaves the head out).
+    pub preset: CameraPreset,
 }
 
 impl FrameContent<'_> {
     /// The scene to render: the body, then the overlays switched on.
     pub fn scene(&self) -> Scene {
         let (avatar, world) = (self.avatar, self.world);
-        let mut scene = body_scene(avatar, world);
+        let mut scene = body_scene_for(avatar, world, self.preset);
         if self.overlays.sites {
             scene.overlays.push(site_layer(avatar, world));
         }
@@ -147,6 +150,7 @@ mod tests {
                 highlight: false,
             },
             highlighted_site: Some("nose"),
+            preset: CameraPreset::Front,
         };
         let bare = content.scene();
         assert!(bare.overlays.is_empty());

@@ -168,6 +168,7 @@ impl Preview {
             time,
             overlays: self.overlays,
             highlighted_site,
+            preset: self.viewport.preset(),
         };
         let key = FrameKey {
             generation: self.performance.generation(),
@@ -175,6 +176,7 @@ impl Preview {
             overlays: self.overlays,
             avatar_revision: revision,
             highlighted_site: highlighted_site.map(str::to_owned),
+            preset: self.viewport.preset(),
         };
         let warnings_height = if animation.warnings.is_empty() {
             0.0

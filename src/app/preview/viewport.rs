@@ -69,6 +69,8 @@ pub struct FrameKey {
     pub avatar_revision: u64,
     /// The highlighted site.
     pub highlighted_site: Option<String>,
+    /// The camera preset (it changes what is drawn: no head in the signer's view).
+    pub preset: CameraPreset,
 }
 
 /// The 3D view's state: camera, preset, and the renderer on eframe's device.
