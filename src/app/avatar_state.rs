@@ -4,16 +4,14 @@
 //! re-synthesize. No egui here: the sites panel and the avatar picker drive it, and it is
 //! unit-tested on its own.
 
+use super::site_history::SiteHistory;
 use crate::avatar::{
     self, Avatar, AvatarError, AvatarSource, AvatarWarning, DEFAULT_AVATAR, JointId, Loaded,
-    MAX_SITE_OFFSET, Site, SiteTable,
+    MAX_SITE_OFFSET, Site, WorldPose,
 };
 use glam::Vec3;
 use std::path::{Path, PathBuf};
 
-/// How many site edits can be undone: far more than a calibration session needs, and each
-/// step is one site table (≈ 300 sites, ~15 kB), so the history stays under a few MB.
-const UNDO_DEPTH: usize = 200;
 /// A normal shorter than this has no usable direction (the avatar loader's own threshold).
 const MIN_NORMAL_LENGTH: f32 = 1e-3;
 
@@ -68,10 +66,7 @@ pub struct CurrentAvatar {
     warnings: Vec<AvatarWarning>,
     revision: u64,
     highlighted: Option<String>,
-    undo: Vec<SiteTable>,
-    redo: Vec<SiteTable>,
-    /// The site whose edits are being merged into one undo step (a drag in progress).
-    open_edit: Option<String>,
+    history: SiteHistory,
 }
 
 impl Default for CurrentAvatar {
@@ -91,9 +86,7 @@ impl CurrentAvatar {
             warnings: loaded.warnings,
             revision: 0,
             highlighted: None,
-            undo: Vec::new(),
-            redo: Vec::new(),
-            open_edit: None,
+            history: SiteHistory::default(),
         }
     }
 
@@ -210,6 +203,23 @@ impl CurrentAvatar {
         self.set_site_offset(name, offset)
     }
 
+    /// Moves the site by `delta` given in world coordinates while the avatar is in `pose`
+    /// (the preview's current frame): for nudging or dragging the site in the 3D view, where
+    /// the parent joint may be turned. The move is re-expressed in the parent's frame.
+    pub fn nudge_site_in_world(
+        &mut self,
+        name: &str,
+        delta: Vec3,
+        pose: &WorldPose,
+    ) -> Result<(), AvatarEditError> {
+        let parent = self.checked_site(name)?.parent;
+        let orientation = pose
+            .orientations
+            .get(parent.0)
+            .ok_or(AvatarEditError::UnknownJoint(parent.0))?;
+        self.nudge_site(name, orientation.inverse() * delta)
+    }
+
     /// Points the site's outward normal along `normal` (in its parent's frame; normalised).
     pub fn set_site_normal(&mut self, name: &str, normal: Vec3) -> Result<(), AvatarEditError> {
         self.checked_site(name)?;
@@ -259,8 +269,7 @@ impl CurrentAvatar {
     /// Puts every site back as last saved (undoable).
     pub fn revert(&mut self) {
         if self.avatar.sites != self.saved.sites {
-            self.seal_edits();
-            self.push_undo();
+            self.history.before_edit(None, &self.avatar.sites);
             self.avatar.sites = self.saved.sites.clone();
             self.revision += 1;
         }
@@ -269,41 +278,31 @@ impl CurrentAvatar {
     /// Ends the current undo step: edits of the same site until now (one drag) undo together;
     /// the next edit starts a new step. Call when a drag or text entry ends.
     pub fn seal_edits(&mut self) {
-        self.open_edit = None;
+        self.history.seal();
     }
 
     /// True when there is a site edit to undo.
     pub fn can_undo(&self) -> bool {
-        !self.undo.is_empty()
+        self.history.can_undo()
     }
 
     /// True when there is an undone site edit to redo.
     pub fn can_redo(&self) -> bool {
-        !self.redo.is_empty()
+        self.history.can_redo()
     }
 
     /// Undoes the last site edit (or revert); false when there is none.
     pub fn undo(&mut self) -> bool {
-        self.seal_edits();
-        let Some(sites) = self.undo.pop() else {
-            return false;
-        };
-        self.redo
-            .push(std::mem::replace(&mut self.avatar.sites, sites));
-        self.revision += 1;
-        true
+        let undone = self.history.undo(&mut self.avatar.sites);
+        self.revision += u64::from(undone);
+        undone
     }
 
     /// Redoes the last undone site edit; false when there is none.
     pub fn redo(&mut self) -> bool {
-        self.seal_edits();
-        let Some(sites) = self.redo.pop() else {
-            return false;
-        };
-        self.undo
-            .push(std::mem::replace(&mut self.avatar.sites, sites));
-        self.revision += 1;
-        true
+        let redone = self.history.redo(&mut self.avatar.sites);
+        self.revision += u64::from(redone);
+        redone
     }
 
     /// Writes the avatar back to its file, atomically, and returns the file. A built-in avatar cannot be
@@ -315,6 +314,8 @@ impl CurrentAvatar {
         };
         avatar::save(&self.avatar, &path)?;
         self.saved = self.avatar.clone();
+        // The file now holds every site: nothing is derived or repaired any more.
+        self.warnings.clear();
         Ok(path)
     }
 
@@ -351,22 +352,11 @@ impl CurrentAvatar {
 
     /// Applies `change` to the (existing) site, recording undo and bumping the revision.
     fn edit(&mut self, name: &str, change: impl FnOnce(&mut Site)) {
-        if self.open_edit.as_deref() != Some(name) {
-            self.push_undo();
-            self.open_edit = Some(name.to_owned());
-        }
+        self.history.before_edit(Some(name), &self.avatar.sites);
         if let Some(site) = self.avatar.sites.get_mut(name) {
             change(site);
         }
-        self.redo.clear();
         self.revision += 1;
-    }
-
-    fn push_undo(&mut self) {
-        if self.undo.len() == UNDO_DEPTH {
-            self.undo.remove(0);
-        }
-        self.undo.push(self.avatar.sites.clone());
     }
 }
 
@@ -445,6 +435,28 @@ mod tests {
         );
         assert!(!current.is_modified());
         assert!(!current.can_undo());
+    }
+
+    #[test]
+    fn a_move_in_the_view_follows_the_posed_joint() {
+        let mut current = CurrentAvatar::default();
+        let skeleton = current.avatar().skeleton.clone();
+        let mut pose = avatar::Pose::rest(&skeleton);
+        let head = skeleton.joint("skullbase").unwrap();
+        pose.set_rotation(
+            head,
+            glam::Quat::from_rotation_y(std::f32::consts::FRAC_PI_2),
+        );
+        let world = skeleton.forward_kinematics(&pose);
+        let before = current.site("nose").unwrap().world(&world).0;
+        let delta = Vec3::new(0.0, 0.0, 4.0 * MM);
+        current.nudge_site_in_world("nose", delta, &world).unwrap();
+        let after = current.site("nose").unwrap().world(&world).0;
+        assert!(
+            (after - before - delta).length() < 1e-6,
+            "{}",
+            after - before
+        );
     }
 
     #[test]

@@ -3,7 +3,8 @@
 //!
 //! Layout: menu bar; the notation field across the top; the palette on the left; the signs of
 //! the file on the right, under the lexicon panel and above the SiGML tree; the problems list at
-//! the bottom; the centre shows the symbol explanation over the live 3D preview.
+//! the bottom; the centre shows the symbol explanation over the live 3D preview. The left
+//! panel's "Sites" tab swaps the palette for the avatar picker and the sites panel.
 
 use super::avatar_state::CurrentAvatar;
 use super::fonts;
@@ -11,10 +12,12 @@ use super::palette::Palette;
 use super::panels::lexicon::{LexiconAction, LexiconPanel};
 use super::panels::notation_field::{self, NameEntry};
 use super::panels::signs::SignsAction;
+use super::panels::sites::SitesPanel;
 use super::panels::{self, ERROR_COLOR};
 use super::preview::{Preview, PreviewAction, PreviewSource};
 use super::selection::Selection;
 use super::session::Session;
+use crate::avatar::AvatarLibrary;
 use crate::notation::{Diagnostic, Severity, names};
 use egui::{Id, Key, KeyboardShortcut, Modifiers};
 use std::path::PathBuf;
@@ -41,6 +44,8 @@ pub(super) struct StatusMessage {
 pub(super) enum PendingDiscard {
     Open(PathBuf),
     NewFile,
+    /// Switch to another avatar, discarding unsaved avatar edits.
+    SwitchAvatar(crate::avatar::AvatarSource),
     Quit,
 }
 
@@ -80,6 +85,9 @@ pub struct EditorApp {
     pub(super) lexicon: LexiconPanel,
     /// The avatar the preview performs on and the sites panel calibrates.
     pub(super) avatar: CurrentAvatar,
+    /// Where avatar names are looked up (the picker's list).
+    pub(super) avatar_library: AvatarLibrary,
+    pub(super) sites: SitesPanel,
     preview: Preview,
 }
 
@@ -105,6 +113,8 @@ impl EditorApp {
             tree_highlight: 0..0,
             lexicon: LexiconPanel::default(),
             avatar,
+            avatar_library: AvatarLibrary::default(),
+            sites: SitesPanel::default(),
             preview,
         }
     }
@@ -235,6 +245,7 @@ impl EditorApp {
                 || id == panels::palette::search_id()
                 || id == panels::lexicon::search_id()
                 || id == panels::lexicon::rename_id()
+                || id == panels::sites::search_id()
         });
         let typing = text_box_focused || ctx.memory(|m| m.has_focus(notation_field::field_id()));
         if !typing && ctx.input_mut(|i| i.consume_key(Modifiers::NONE, Key::Space)) {
@@ -245,13 +256,25 @@ impl EditorApp {
             let redo = ctx
                 .input_mut(|i| i.consume_shortcut(&REDO) || i.consume_shortcut(&REDO_ALTERNATIVE));
             let undo = !redo && ctx.input_mut(|i| i.consume_shortcut(&UNDO));
-            if redo {
-                self.session.current_mut().redo();
-            }
-            if undo {
-                self.session.current_mut().undo();
+            // After a click in the sites panel, undo is about site edits.
+            let sites = self.sites.is_active(ctx);
+            match (undo, redo, sites) {
+                (true, _, true) => {
+                    self.avatar.undo();
+                }
+                (_, true, true) => {
+                    self.avatar.redo();
+                }
+                (true, _, false) => {
+                    self.session.current_mut().undo();
+                }
+                (_, true, false) => {
+                    self.session.current_mut().redo();
+                }
+                _ => {}
             }
         }
+        self.handle_site_keys(ctx);
         if ctx.input_mut(|i| i.consume_shortcut(&SAVE_AS)) {
             self.save_as_dialog();
         }
@@ -277,7 +300,7 @@ impl EditorApp {
         }
     }
 
-    /// Keeps the window title on the file name and its modified state.
+    /// Keeps the window title on the file name and its modified state, and the avatar's.
     fn update_title(&mut self, ctx: &egui::Context) {
         let file = self
             .session
@@ -288,7 +311,13 @@ impl EditorApp {
                 |name| name.to_string_lossy().into_owned(),
             );
         let modified = if self.session.is_modified() { " *" } else { "" };
-        let title = format!("{file}{modified} - signloom");
+        // Unsaved site calibration shows too: it is lost on quitting just like unsaved signs.
+        let avatar = if self.avatar.is_modified() {
+            format!(" (avatar {} *)", self.avatar.avatar().name)
+        } else {
+            String::new()
+        };
+        let title = format!("{file}{modified}{avatar} - signloom");
         if title != self.title {
             ctx.send_viewport_cmd(egui::ViewportCommand::Title(title.clone()));
             self.title = title;
@@ -359,6 +388,7 @@ impl EditorApp {
                     self.session.add_sign();
                 }
             });
+            self.avatar_menu(ui);
             ui.separator();
             self.status_line(ui);
         });
@@ -411,8 +441,7 @@ impl EditorApp {
         output.hovered_symbol
     }
 
-    fn palette_panel(&mut self, ui: &mut egui::Ui) {
-        ui.heading("Palette");
+    pub(super) fn palette_panel(&mut self, ui: &mut egui::Ui) {
         if let Some(symbol) = panels::palette::show(ui, &self.palette, &mut self.palette_query) {
             self.session
                 .current_mut()
@@ -561,7 +590,7 @@ impl eframe::App for EditorApp {
         egui::Panel::left("palette")
             .resizable(true)
             .default_size(PALETTE_PANEL_WIDTH)
-            .show(ui, |ui| self.palette_panel(ui));
+            .show(ui, |ui| self.left_panel(ui));
         egui::Panel::right("signs")
             .resizable(true)
             .default_size(SIGNS_PANEL_WIDTH)

@@ -1,9 +1,11 @@
 //! The egui/eframe editor. Pure state (no egui) lives in [`document`], [`history`],
-//! [`selection`], [`analysis`], [`palette`], [`completion`] and [`session`], and
+//! [`selection`], [`analysis`], [`palette`], [`completion`], [`session`], [`avatar_state`]
+//! (the current avatar and its calibration), [`site_history`] and [`site_list`], and
 //! is unit-tested on its own; [`panels`] draws it, one file per panel; [`editor_app`] is the
 //! eframe application that lays the panels out and routes their actions into edits.
 
 pub mod analysis;
+mod avatar_actions;
 pub mod avatar_state;
 pub mod completion;
 pub mod document;
@@ -16,6 +18,8 @@ pub mod panels;
 pub mod preview;
 pub mod selection;
 pub mod session;
+pub mod site_history;
+pub mod site_list;
 
 pub use avatar_state::{AvatarEditError, CurrentAvatar};
 pub use document::SignDocument;
@@ -46,7 +50,8 @@ pub fn run(
         "signloom",
         native,
         Box::new(move |cc| {
-            let app = EditorApp::new(&cc.egui_ctx, session, options);
+            let app = EditorApp::new(&cc.egui_ctx, session, options)
+                .with_avatar_library(crate::avatar::AvatarLibrary::standard());
             Ok(Box::new(match lexicon {
                 Some(opened) => app.with_lexicon(opened),
                 None => app,
