@@ -49,7 +49,11 @@ fn touching_the_nose_puts_the_hand_part_on_it_at_the_target_moment_on_both_avata
             avatar.name,
             miss * 1e3
         );
-        eprintln!("{}: {label} at the target moment: {:.3} mm", avatar.name, miss * 1e3);
+        eprintln!(
+            "{}: {label} at the target moment: {:.3} mm",
+            avatar.name,
+            miss * 1e3
+        );
         // And the nose site of the avatar is where the mark says.
         let nose = avatar.site("nose").unwrap().rest_position(&avatar.skeleton);
         assert!(animation.targets[0].position.distance(nose) < 0.02);

@@ -247,7 +247,11 @@ impl EditorApp {
                 || id == panels::lexicon::rename_id()
                 || id == panels::sites::search_id()
         });
-        let typing = text_box_focused || ctx.memory(|m| m.has_focus(notation_field::field_id()));
+        // Space types in the notation field and in any text box (numeric fields included);
+        // elsewhere it plays and pauses the preview.
+        let typing = ctx.text_edit_focused()
+            || text_box_focused
+            || ctx.memory(|m| m.has_focus(notation_field::field_id()));
         if !typing && ctx.input_mut(|i| i.consume_key(Modifiers::NONE, Key::Space)) {
             let duration = self.preview.performance().animation().duration();
             self.preview.transport_mut().toggle_play(duration);
