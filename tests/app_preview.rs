@@ -248,9 +248,9 @@ fn clicking_a_synthesis_warning_moves_the_playhead_to_it_and_selects_its_symbols
         .animation()
         .warnings
         .iter()
-        .find(|w| w.time.is_some_and(|t| t > 0.0))
+        .find(|w| w.time.is_some_and(|t| t > 0.0) && w.span.is_some())
         .cloned()
-        .expect("this sign's synthesis has a timed warning");
+        .expect("this sign's synthesis has a timed warning located on the notation");
     let label = format!("{}: {}", warning.kind.as_str(), warning.message);
     harness
         .query_by(|node| node.label().is_some_and(|l| l.ends_with(&label)))
@@ -259,8 +259,7 @@ fn clicking_a_synthesis_warning_moves_the_playhead_to_it_and_selects_its_symbols
     harness.run();
     assert!((playhead(&harness) - warning.time.unwrap()).abs() < 1e-5);
     assert!(!harness.state().preview().transport().is_playing());
-    if let Some(span) = warning.span {
-        let selection = harness.state().session().current().selection().symbols();
-        assert_eq!(selection, span.start..span.end);
-    }
+    let span = warning.span.unwrap();
+    let selection = harness.state().session().current().selection().symbols();
+    assert_eq!(selection, span.start..span.end);
 }
