@@ -223,12 +223,17 @@ impl Preview {
         });
     }
 
-    fn status(&self, ui: &mut Ui) {
+    fn status(&mut self, ui: &mut Ui) {
         if let PreviewSource::Sequence(signs) = &self.source {
-            ui.label(format!(
-                "Playing a sequence of {} signs (back to the edited sign: select it in the lexicon or the signs list)",
-                signs.len()
-            ));
+            let count = signs.len();
+            let mut back = false;
+            ui.horizontal(|ui| {
+                ui.label(format!("Playing a sequence of {count} signs"));
+                back = ui.button("Back to the edited sign").clicked();
+            });
+            if back {
+                self.set_source(PreviewSource::CurrentSign);
+            }
         }
         match self.performance.freshness() {
             Freshness::Current => {}
