@@ -5,7 +5,8 @@
 //! or as every frame.
 //!
 //! With `--frames DIR`, frame `i` (at the animation's frame rate) is written to
-//! `DIR/STEM-iiii.png`, STEM being OUT.png's file stem (`-o walk.png` → `walk-0000.png`, …).
+//! `DIR/STEM-iiii.png`, STEM being OUT.png's file stem (`-o walk.png` → `walk-0000.png`, …;
+//! five digits and more only past 9999 frames).
 //! A sign with errors is reported on standard error (FILE:LINE:COLUMN) and left out of the
 //! sequence; the others are still rendered and the exit status is 1. No sign to perform, no
 //! graphics adapter, a bad size or an unwritable output: status 2.
@@ -152,8 +153,11 @@ pub fn run(args: &RenderArgs) -> anyhow::Result<Status> {
                 .output
                 .file_stem()
                 .map_or_else(|| "frame".into(), |s| s.to_string_lossy().into_owned());
-            for index in 0..animation.frames().len() {
-                let path = directory.join(format!("{stem}-{index:04}.png"));
+            let count = animation.frames().len();
+            // At least four digits, more for a sequence past 9999 frames, so names sort.
+            let digits = (count.saturating_sub(1).max(1).ilog10() as usize + 1).max(4);
+            for index in 0..count {
+                let path = directory.join(format!("{stem}-{index:0digits$}.png"));
                 render_at(animation.frame_time(index), &path)?;
             }
         }
