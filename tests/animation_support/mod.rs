@@ -12,7 +12,8 @@ use glam::{Quat, Vec3};
 use signloom::avatar::{Avatar, AvatarLibrary, Pose};
 use signloom::phonology::Handshape as BaseForm;
 use signloom::synth::handshape::{HandshapeSpec, solve_handshape};
-use signloom::synth::place::posture::{fingertip, place_hand_point, write_arm};
+use signloom::synth::place::hand_point::place_hand_point;
+use signloom::synth::place::posture::{fingertip, write_arm};
 use signloom::synth::rig::{arm_environment, arm_rig, hand_geometry};
 use signloom::synth::{Animation, Side, SignTiming, TargetMark};
 

@@ -111,10 +111,7 @@ impl SitesPanel {
     /// z (forward/back); 1 mm, 5 mm with Shift. Only while the panel is active, a site is
     /// selected and no text is being typed.
     pub fn keyboard_nudge(&self, ctx: &egui::Context, current: &CurrentAvatar) -> Option<Vec3> {
-        if !self.is_active(ctx)
-            || current.highlighted_site().is_none()
-            || ctx.text_edit_focused()
-        {
+        if !self.is_active(ctx) || current.highlighted_site().is_none() || ctx.text_edit_focused() {
             return None;
         }
         const KEYS: [(egui::Key, Vec3); 6] = [
