@@ -254,3 +254,33 @@ fn a_brushing_movement_passes_the_brushed_place_half_way() {
         assert!(on_the_way >= 1, "the initial posture comes first");
     }
 }
+
+#[test]
+fn what_is_not_performed_is_reported_on_its_symbols_with_a_time() {
+    let avatar = &avatars()[0];
+    // Symbol 5 (index 4) is the obsolete cross movement.
+    let animation = perform(
+        avatar,
+        &[
+            hamnosys(MOVE_OUT),
+            hamnosys("hamflathand,hamextfingeruo,hampalmd,hamchest,hammovecross"),
+        ],
+        &still(),
+    );
+    let unsupported: Vec<_> = animation
+        .warnings
+        .iter()
+        .filter(|w| w.kind == WarningKind::Unsupported)
+        .collect();
+    assert_eq!(unsupported.len(), 1, "{:?}", animation.warnings);
+    let w = unsupported[0];
+    assert_eq!(w.sign, 1);
+    let span = w.span.expect("located on the notation");
+    assert_eq!((span.start, span.end), (4, 5), "{w:?}");
+    let time = w.time.expect("a moment");
+    let sign = &animation.signs[1];
+    assert!(
+        (sign.start..=sign.end).contains(&time),
+        "{time} outside {sign:?}"
+    );
+}
