@@ -237,3 +237,40 @@ fn a_sign_level_duration_is_honoured() {
         (normal.signs[0].end - normal.signs[0].start) / (fast.signs[0].end - fast.signs[0].start);
     assert!((ratio - 2.0).abs() < 0.05, "speed 2 → {ratio:.2}× shorter");
 }
+
+#[test]
+fn hold_over_keeps_the_other_hand_where_the_previous_sign_left_it() {
+    let avatar = &avatars()[0];
+    let signs = [
+        hamnosys("hamsymmlr,hamflathand,hamextfingeruo,hampalmd,hamchest,hammoveo"),
+        hamnosys("hamnomotion,hamfinger2,hamextfingeru,hampalml,hamnose,hamtouch"),
+    ];
+    assert!(signs[1].spec.manual.as_ref().unwrap().flags.holdover);
+    let animation = perform(avatar, &signs, &still());
+    let left = path(
+        avatar,
+        &animation,
+        joint(avatar, "l_radiocarpal"),
+        glam::Vec3::ZERO,
+    );
+    let (first, second) = (&animation.signs[0], &animation.signs[1]);
+    let held = left[animation.nearest_frame(first.end)];
+    let drift = (animation.nearest_frame(second.start)..=animation.nearest_frame(second.end))
+        .map(|f| left[f].distance(held))
+        .fold(0.0, f32::max);
+    assert!(drift < 0.01, "the held hand drifts {drift:.3} m");
+    // Without hold-over the idle hand goes back down.
+    let plain = [
+        hamnosys("hamsymmlr,hamflathand,hamextfingeruo,hampalmd,hamchest,hammoveo"),
+        hamnosys("hamfinger2,hamextfingeru,hampalml,hamnose,hamtouch"),
+    ];
+    let animation = perform(avatar, &plain, &still());
+    let left = path(
+        avatar,
+        &animation,
+        joint(avatar, "l_radiocarpal"),
+        glam::Vec3::ZERO,
+    );
+    let end = animation.nearest_frame(animation.signs[1].end);
+    assert!(left[end].distance(left[0]) < 0.01, "the idle hand rests");
+}
