@@ -4,7 +4,7 @@
 //! export of HamNoSys text and SiGML.
 //!
 //! Files: `entry` (the data model), `store` (opening safely, reading), `write` (changes with
-//! revisions), `history`, `autosave`, `query` + `search`, `fold` (case/accent folding), `gestural` (symbols of gestural signs),
+//! revisions), `history`, `autosave`, `query` + `search` + `tiers`, `fold` (case/accent folding), `gestural` (symbols of gestural signs),
 //! `schema` (migrations), `rows` (row mapping), `import`, `export`, `starter` (first run),
 //! `error`.
 
@@ -22,6 +22,7 @@ mod schema;
 mod search;
 mod starter;
 mod store;
+mod tiers;
 mod write;
 
 pub use autosave::Autosaved;

@@ -10,7 +10,8 @@ use rusqlite::Connection;
 /// `PRAGMA application_id` of a lexicon: the ASCII bytes "SGLX".
 pub const APPLICATION_ID: i64 = 0x5347_4C58;
 
-/// The migrations, oldest first; the schema version is the number applied.
+/// The migrations, oldest first; the schema version is the number applied. A migration is
+/// never edited once released: files made by that version depend on it.
 const MIGRATIONS: &[&str] = &[
     // 1: entries, their search side tables, revisions, autosave.
     r#"
@@ -77,6 +78,36 @@ const MIGRATIONS: &[&str] = &[
         author TEXT NOT NULL,
         saved INTEGER NOT NULL
     );
+    "#,
+    // 2: the tag and symbol posting tables carry the entry's folded gloss in their key, so a
+    // tag or a handshape/location/movement filter reads its first page of results straight
+    // from the posting index in gloss order (no sort of every match, no entry row read for a
+    // row that is not shown). Issue 7: tag search 64.6 ms, handshape 11.2 ms, handshape +
+    // location 42.2 ms on 100,000 entries; the target is 10 ms.
+    r#"
+    CREATE TABLE entry_tag_v2 (
+        tag_fold TEXT NOT NULL,
+        gloss_fold TEXT NOT NULL,
+        entry INTEGER NOT NULL REFERENCES entry (num) ON DELETE CASCADE,
+        PRIMARY KEY (tag_fold, gloss_fold, entry)
+    ) WITHOUT ROWID;
+    INSERT INTO entry_tag_v2 (tag_fold, gloss_fold, entry)
+        SELECT t.tag_fold, e.gloss_fold, t.entry FROM entry_tag t JOIN entry e ON e.num = t.entry;
+    DROP TABLE entry_tag;
+    ALTER TABLE entry_tag_v2 RENAME TO entry_tag;
+    CREATE INDEX entry_tag_by_entry ON entry_tag (entry);
+
+    CREATE TABLE entry_symbol_v2 (
+        symbol INTEGER NOT NULL,
+        gloss_fold TEXT NOT NULL,
+        entry INTEGER NOT NULL REFERENCES entry (num) ON DELETE CASCADE,
+        PRIMARY KEY (symbol, gloss_fold, entry)
+    ) WITHOUT ROWID;
+    INSERT INTO entry_symbol_v2 (symbol, gloss_fold, entry)
+        SELECT s.symbol, e.gloss_fold, s.entry FROM entry_symbol s JOIN entry e ON e.num = s.entry;
+    DROP TABLE entry_symbol;
+    ALTER TABLE entry_symbol_v2 RENAME TO entry_symbol;
+    CREATE INDEX entry_symbol_by_entry ON entry_symbol (entry);
     "#,
 ];
 

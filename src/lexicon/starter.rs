@@ -43,7 +43,7 @@ pub fn open_or_install_starter(path: &Path) -> Result<FirstRun, LexiconError> {
         })?;
     }
     let mut lexicon = Lexicon::open_or_create(path)?;
-    if lexicon.count()? > 0 || lexicon.has_history()? {
+    if !lexicon.is_empty()? || lexicon.has_history()? {
         return Ok(FirstRun {
             lexicon,
             imported: None,

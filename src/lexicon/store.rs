@@ -2,15 +2,17 @@
 //!
 //! A file is checked before anything is written to it: it must be SQLite, carry the lexicon
 //! mark (or be new and empty), have a schema this build knows, and pass `PRAGMA quick_check`
-//! on every table that holds the transcriber's data (entries, tags, symbols, revisions,
-//! autosave) and their indexes. Only then is WAL mode set and the schema migrated. A file that
-//! fails any check is refused unchanged with its own [`LexiconError`].
+//! on the tables that hold the transcriber's own data (entries, revisions, autosave) and
+//! their indexes. Only then is WAL mode set and the schema migrated. A file that fails any
+//! check is refused unchanged with its own [`LexiconError`].
 //!
-//! The full-text index (`entry_text` and its shadow tables) is left out of the check at open:
-//! it is most of the file, so checking it made opening a 100,000-entry lexicon take a second
-//! (issue 7 asks for 200 ms), and it holds nothing that is not also in `entry`. It is checked
-//! with everything else by [`Lexicon::integrity_check`] and by the quick check an import runs
-//! before it writes ([`Lexicon::quick_check`]).
+//! The search tables derived from the entries (the full-text index `entry_text` and its
+//! shadow tables, the tag and symbol postings) are left out of the check at open: they are
+//! more than half the file, checking them made opening a 100,000-entry lexicon miss issue 7's
+//! 200 ms, and they hold nothing that is not also in `entry`. They are checked with
+//! everything else by [`Lexicon::integrity_check`] and by the quick check an import runs
+//! before it writes ([`Lexicon::quick_check`]); a damaged page met by an ordinary edit makes
+//! SQLite refuse that edit (`SQLITE_CORRUPT`), so it is rolled back, not spread.
 
 use super::entry::{Entry, EntryId};
 use super::error::LexiconError;
@@ -29,8 +31,9 @@ const BUSY_TIMEOUT: Duration = Duration::from_secs(3);
 /// keeps the search indexes of a 100,000-entry lexicon in memory.
 const CACHE_KIB: i64 = 16 * 1024;
 
-/// The full-text index (schema migration 1); its shadow tables are named `entry_text_*`.
-const FULL_TEXT_TABLE: &str = "entry_text";
+/// The tables holding the transcriber's own data, quick-checked (with their indexes) before a
+/// file is written to; everything else in the file is derived from `entry`.
+const CHECKED_AT_OPEN: &[&str] = &["entry", "revision", "autosave"];
 
 /// An open lexicon: one SQLite file. Several `Lexicon`s (in one process or several) may have
 /// the same file open; each sees the others' committed changes.
@@ -122,6 +125,16 @@ impl Lexicon {
             .map_err(|error| self.sql_error(error))
     }
 
+    /// True when the lexicon holds no entry (cheaper than [`Lexicon::count`], which reads a
+    /// whole index).
+    pub fn is_empty(&self) -> Result<bool, LexiconError> {
+        self.connection
+            .query_row("SELECT NOT EXISTS (SELECT 1 FROM entry)", [], |row| {
+                row.get(0)
+            })
+            .map_err(|error| self.sql_error(error))
+    }
+
     /// How many entries the lexicon holds.
     pub fn count(&self) -> Result<usize, LexiconError> {
         self.connection
@@ -139,8 +152,8 @@ impl Lexicon {
             .map_err(|error| self.sql_error(error))
     }
 
-    /// Runs SQLite's `PRAGMA quick_check` over the whole file, the full-text index included
-    /// (the check made on opening leaves that index out): `Ok` when the file is sound,
+    /// Runs SQLite's `PRAGMA quick_check` over the whole file, the search tables included
+    /// (the check made on opening leaves them out): `Ok` when the file is sound,
     /// otherwise [`LexiconError::Corrupt`] with SQLite's report.
     pub fn quick_check(&self) -> Result<(), LexiconError> {
         run_check(&self.connection, &self.path, "quick_check")
@@ -195,27 +208,10 @@ fn check_before_writing(
             supported: LATEST_VERSION,
         });
     }
-    for table in data_tables(connection, path)? {
+    for table in CHECKED_AT_OPEN {
         run_check(connection, path, &format!("quick_check(\"{table}\")"))?;
     }
     Ok(())
-}
-
-/// The ordinary tables of the file, leaving out the full-text index (the virtual table and
-/// its shadow tables, all named after it) and SQLite's own tables.
-fn data_tables(connection: &Connection, path: &Path) -> Result<Vec<String>, LexiconError> {
-    let sql = |error| LexiconError::from_sqlite(path, error);
-    let mut statement = connection
-        .prepare(
-            "SELECT name FROM sqlite_schema WHERE type = 'table' AND sql NOT LIKE 'CREATE VIRTUAL%' \
-             AND name NOT LIKE ?1 ESCAPE '\\' AND name NOT LIKE 'sqlite\\_%' ESCAPE '\\' ORDER BY name",
-        )
-        .map_err(sql)?;
-    let tables = statement
-        .query_map([format!("{}\\_%", FULL_TEXT_TABLE)], |row| row.get(0))
-        .and_then(|rows| rows.collect())
-        .map_err(sql)?;
-    Ok(tables)
 }
 
 /// Runs `quick_check` or `integrity_check`; anything but a single `ok` row is corruption.

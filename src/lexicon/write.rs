@@ -355,13 +355,16 @@ fn update_row(
 }
 
 /// Adds the entry's rows to the tag, symbol and full-text tables (symbols: those of the
-/// HamNoSys text, and those a gestural sign's attributes name).
+/// HamNoSys text, and those a gestural sign's attributes name). Tag and symbol rows carry the
+/// folded gloss, the order results are shown in (schema migration 2).
 fn index(tx: &Transaction<'_>, num: i64, data: &EntryData) -> rusqlite::Result<()> {
+    let gloss_fold = fold(&data.gloss);
     let tags: BTreeSet<String> = data.tags.iter().map(|tag| fold(tag)).collect();
-    let mut insert_tag =
-        tx.prepare_cached("INSERT INTO entry_tag (entry, tag_fold) VALUES (?1, ?2)")?;
+    let mut insert_tag = tx.prepare_cached(
+        "INSERT INTO entry_tag (entry, tag_fold, gloss_fold) VALUES (?1, ?2, ?3)",
+    )?;
     for tag in &tags {
-        insert_tag.execute(params![num, tag])?;
+        insert_tag.execute(params![num, tag, gloss_fold])?;
     }
     let mut used: BTreeSet<u32> = data
         .hamnosys
@@ -372,10 +375,11 @@ fn index(tx: &Transaction<'_>, num: i64, data: &EntryData) -> rusqlite::Result<(
     if let Some(xml) = &data.unit_xml {
         used.extend(gestural_symbols(xml).into_iter().map(u32::from));
     }
-    let mut insert_symbol =
-        tx.prepare_cached("INSERT INTO entry_symbol (symbol, entry) VALUES (?1, ?2)")?;
+    let mut insert_symbol = tx.prepare_cached(
+        "INSERT INTO entry_symbol (symbol, gloss_fold, entry) VALUES (?1, ?2, ?3)",
+    )?;
     for symbol in used {
-        insert_symbol.execute(params![symbol, num])?;
+        insert_symbol.execute(params![symbol, gloss_fold, num])?;
     }
     let tag_text = tags.into_iter().collect::<Vec<_>>().join("\n");
     tx.prepare_cached(
@@ -383,7 +387,7 @@ fn index(tx: &Transaction<'_>, num: i64, data: &EntryData) -> rusqlite::Result<(
     )?
     .execute(params![
         num,
-        fold(&data.gloss),
+        gloss_fold,
         tag_text,
         fold(&data.notes),
         data.hamnosys
