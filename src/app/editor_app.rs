@@ -6,10 +6,12 @@
 //! the bottom; the centre shows the symbol explanation and the sign's structure (the 3D preview
 //! takes it over when the renderer lands).
 
+use super::autosave::Autosaver;
 use super::fonts;
 use super::palette::Palette;
 use super::panels::lexicon::{LexiconAction, LexiconPanel};
 use super::panels::notation_field::{self, NameEntry};
+use super::panels::recovery::Recovery;
 use super::panels::signs::SignsAction;
 use super::panels::{self, ERROR_COLOR};
 use super::selection::Selection;
@@ -74,6 +76,10 @@ pub struct EditorApp {
     /// The manual elements highlighted in the SiGML tree last frame (to scroll when it moves).
     tree_highlight: std::ops::Range<usize>,
     pub(super) lexicon: LexiconPanel,
+    /// Writes the edited entry to the lexicon's autosave slot.
+    pub(super) autosaver: Autosaver,
+    /// Unsaved edits found in the autosave slot on start, waiting to be offered.
+    pub(super) recoveries: Vec<Recovery>,
 }
 
 impl EditorApp {
@@ -95,23 +101,33 @@ impl EditorApp {
             title: String::new(),
             tree_highlight: 0..0,
             lexicon: LexiconPanel::default(),
+            autosaver: Autosaver::new(None),
+            recoveries: Vec::new(),
         }
     }
 
     /// Shows the lexicon panel on what opening a lexicon gave (the lexicon, or why it could
     /// not be opened, which is listed in the problems). Without it the editor has no lexicon,
-    /// which keeps tests independent of the user's data directory.
+    /// which keeps tests independent of the user's data directory. Unsaved edits left in the
+    /// lexicon's autosave slot (a crash) are offered for recovery.
     pub fn with_lexicon(
         mut self,
         opened: Result<crate::lexicon::Lexicon, crate::lexicon::LexiconError>,
     ) -> EditorApp {
         self.lexicon = LexiconPanel::new(opened);
+        self.autosaver = Autosaver::new(self.lexicon.lexicon().map(|l| l.path().to_path_buf()));
+        self.recoveries = self.lexicon.recoverable();
         self
     }
 
     /// The lexicon panel (its lexicon, results and the entry being edited).
     pub fn lexicon_panel(&self) -> &LexiconPanel {
         &self.lexicon
+    }
+
+    /// The lexicon panel, to export or import as its menu does once a file dialog answered.
+    pub fn lexicon_panel_mut(&mut self) -> &mut LexiconPanel {
+        &mut self.lexicon
     }
 
     /// Loads a lexicon entry into the notation editor, unless that would lose unsaved edits.
@@ -164,6 +180,7 @@ impl EditorApp {
         self.status = Some(match self.lexicon.save_editing(&gloss, &text) {
             Ok(saved) => {
                 self.session.current_mut().mark_saved();
+                self.autosaver.clear(&saved.id);
                 StatusMessage {
                     text: format!(
                         "saved {} to the lexicon (version {})",
@@ -380,8 +397,12 @@ impl EditorApp {
 
     fn signs_panel(&mut self, ui: &mut egui::Ui) {
         if self.lexicon.is_shown() {
-            if let Some(LexiconAction::Open(entry)) = self.lexicon.show(ui) {
-                self.open_entry(*entry);
+            match self.lexicon.show(ui) {
+                Some(LexiconAction::Open(entry)) => self.open_entry(*entry),
+                Some(LexiconAction::Report { text, is_error }) => {
+                    self.status = Some(StatusMessage { text, is_error });
+                }
+                None => {}
             }
             ui.separator();
         }
@@ -474,6 +495,7 @@ impl eframe::App for EditorApp {
         self.handle_close_request(&ctx);
         self.handle_dropped_files(&ctx);
         self.handle_shortcuts(&ctx);
+        self.recovery_dialog(&ctx);
 
         egui::Panel::top("menu").show(ui, |ui| self.menu_bar(ui));
         let hovered = egui::Panel::top("notation")
@@ -498,6 +520,7 @@ impl eframe::App for EditorApp {
             .show(ui, |ui| self.signs_panel(ui));
         egui::CentralPanel::default().show(ui, |ui| self.central_panel(ui, hovered));
 
+        self.autosave_tick(&ctx);
         self.confirm_discard(&ctx);
         self.show_file_drop_hint(&ctx);
         self.update_title(&ctx);

@@ -121,6 +121,10 @@ impl EditorApp {
     }
 
     fn discard_and(&mut self, action: PendingDiscard) {
+        if let Some(editing) = self.lexicon.editing() {
+            let id = editing.id.clone();
+            self.autosaver.clear(&id);
+        }
         match action {
             PendingDiscard::Open(path) => self.open_file(&path),
             PendingDiscard::NewFile => {
@@ -134,14 +138,18 @@ impl EditorApp {
         }
     }
 
-    /// A close request with unsaved changes is held back until the user confirms.
+    /// A close request with unsaved changes is held back until the user confirms; a clean
+    /// quit (nothing unsaved, or the discard confirmed) empties the autosave slots this editor
+    /// wrote, so the next start offers nothing to recover.
     pub(super) fn handle_close_request(&mut self, ctx: &egui::Context) {
-        if ctx.input(|i| i.viewport().close_requested())
-            && self.session.is_modified()
-            && !self.close_confirmed
-        {
+        if !ctx.input(|i| i.viewport().close_requested()) {
+            return;
+        }
+        if self.session.is_modified() && !self.close_confirmed {
             ctx.send_viewport_cmd(egui::ViewportCommand::CancelClose);
             self.pending_discard = Some(PendingDiscard::Quit);
+        } else {
+            self.autosaver.clear_all_and_flush();
         }
     }
 

@@ -1,15 +1,19 @@
-//! The egui/eframe editor. Pure state (no egui) lives in [`document`], [`history`],
+//! The egui/eframe editor. Pure state (no egui) lives in [`document`], [`history`], [`autosave`],
 //! [`selection`], [`analysis`], [`palette`], [`completion`] and [`session`], and
 //! is unit-tested on its own; [`panels`] draws it, one file per panel; [`editor_app`] is the
 //! eframe application that lays the panels out and routes their actions into edits.
 
 pub mod analysis;
+pub mod autosave;
+mod autosave_actions;
 pub mod completion;
 pub mod document;
 pub mod editor_app;
+pub mod entry_selection;
 mod file_actions;
 pub mod fonts;
 pub mod history;
+pub mod lexicon_transfer;
 pub mod palette;
 pub mod panels;
 pub mod selection;

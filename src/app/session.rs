@@ -370,7 +370,7 @@ fn edited_hns(sign: &SignDocument, original: Option<&HnsSign>) -> HnsSign {
 }
 
 /// Writes `contents` to a temporary file beside `path`, then renames it over `path`.
-fn write_atomically(path: &Path, contents: &str) -> std::io::Result<()> {
+pub(crate) fn write_atomically(path: &Path, contents: &str) -> std::io::Result<()> {
     let mut temporary = path.as_os_str().to_owned();
     temporary.push(".signloom-tmp");
     let temporary = PathBuf::from(temporary);

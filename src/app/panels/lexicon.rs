@@ -1,10 +1,15 @@
 //! The lexicon panel: search the open lexicon as you type (ranked, paged), open an entry into
 //! the notation editor, save it back with the store's conflict detection, create, duplicate,
 //! rename and delete entries (delete is undone through the store's restore), and browse and
-//! restore the selected entry's history. The panel owns the open [`Lexicon`].
+//! restore the selected entry's history. The panel owns the open [`Lexicon`]. Selecting
+//! several entries, importing and exporting are drawn by `lexicon_tools`.
 
-use super::{ERROR_COLOR, LIST_GLYPH_SIZE};
+use super::recovery::Recovery;
+use super::{ERROR_COLOR, LIST_GLYPH_SIZE, WARNING_COLOR};
+use crate::app::autosave::Snapshot;
+use crate::app::entry_selection::{ClickKind, EntrySelection};
 use crate::app::fonts::hamnosys_font;
+use crate::app::lexicon_transfer::ImportJob;
 use crate::lexicon::{
     Entry, EntryData, EntryId, Hit, Lexicon, LexiconError, Page, Query, Revision,
 };
@@ -13,6 +18,10 @@ use egui::{Id, RichText, Ui};
 /// Results fetched per page; "Show more" fetches the next. Fifty rows fill the panel a few
 /// times over, and the store answers a page of that size well within a frame.
 pub const PAGE_SIZE: usize = 50;
+
+/// Why a gestural entry opens read-only (the status bar and a refused save say it).
+pub const GESTURAL_READ_ONLY: &str =
+    "gestural SiGML: no HamNoSys to edit (it can be played, duplicated and exported)";
 
 /// Gloss given to an entry made with "New entry", to be renamed by the transcriber.
 const NEW_ENTRY_GLOSS: &str = "NEW";
@@ -43,6 +52,13 @@ impl From<LexiconError> for LexiconProblem {
 pub enum LexiconAction {
     /// Edit this entry in the notation editor.
     Open(Box<Entry>),
+    /// Tell the transcriber what an import or export did (or why it failed).
+    Report {
+        /// The message.
+        text: String,
+        /// True when it is a failure.
+        is_error: bool,
+    },
 }
 
 /// The search that produced the results shown, to know when to search again.
@@ -63,9 +79,11 @@ pub struct LexiconPanel {
     limit: usize,
     hits: Vec<Hit>,
     total: usize,
+    total_is_exact: bool,
     searched: Option<Searched>,
-    selected: Option<EntryId>,
+    pub(super) selection: EntrySelection,
     editing: Option<Entry>,
+    pub(super) import: Option<ImportJob>,
     rename: String,
     last_deletion: Option<(i64, String)>,
     /// The selected entry's revisions, and the lexicon's data version they were read at.
@@ -120,7 +138,9 @@ impl LexiconPanel {
 
     /// Marks `entry` as the one being edited.
     pub fn start_editing(&mut self, entry: Entry) {
-        self.selected = Some(entry.id.clone());
+        if !self.selection.contains(&entry.id) {
+            self.selection.select_only(entry.id.clone());
+        }
         self.rename = entry.data.gloss.clone();
         self.editing = Some(entry);
     }
@@ -134,22 +154,22 @@ impl LexiconPanel {
     /// version it was read at. A conflict (or any failure) becomes a problem and nothing is
     /// overwritten. Returns the entry as saved.
     pub fn save_editing(&mut self, gloss: &str, hamnosys: &str) -> Result<Entry, String> {
-        let (Some(lexicon), Some(editing)) = (self.lexicon.as_mut(), self.editing.as_ref()) else {
+        let Some(editing) = self.editing.as_ref() else {
             return Err("no lexicon entry is being edited".to_owned());
         };
         if is_gestural_only(editing) {
             return Err(format!(
-                "\"{}\" is a gestural SiGML sign; it is shown read-only",
+                "\"{}\" is {GESTURAL_READ_ONLY}",
                 editing.data.gloss
             ));
         }
-        let mut data: EntryData = editing.data.clone();
-        if data.hamnosys != hamnosys {
-            data.import_diagnostics.clear();
-        }
-        data.gloss = gloss.to_owned();
-        data.hamnosys = hamnosys.to_owned();
-        match lexicon.update_data(&editing.id, editing.version, data) {
+        let Some(edit) = self.edited(gloss, hamnosys) else {
+            return Err("no lexicon entry is being edited".to_owned());
+        };
+        let Some(lexicon) = self.lexicon.as_mut() else {
+            return Err("no lexicon is open".to_owned());
+        };
+        match lexicon.update_data(&edit.id, edit.base_version, edit.data) {
             Ok(saved) => {
                 self.problems.retain(|p| p.other_version.is_none());
                 self.start_editing(saved.clone());
@@ -164,6 +184,59 @@ impl LexiconPanel {
                 Err(message)
             }
         }
+    }
+
+    /// What saving `gloss` and `hamnosys` into the entry being edited would store, and the
+    /// version it is based on (also what the autosave slot holds); `None` when no entry is
+    /// being edited or it is read-only.
+    pub fn edited(&self, gloss: &str, hamnosys: &str) -> Option<Snapshot> {
+        let editing = self.editing.as_ref().filter(|e| !is_gestural_only(e))?;
+        let mut data: EntryData = editing.data.clone();
+        if data.hamnosys != hamnosys {
+            data.import_diagnostics.clear();
+        }
+        data.gloss = gloss.to_owned();
+        data.hamnosys = hamnosys.to_owned();
+        Some(Snapshot {
+            id: editing.id.clone(),
+            base_version: editing.version,
+            data,
+        })
+    }
+
+    /// The unsaved edits found in the autosave slot, with their entries as stored now. Edits
+    /// the lexicon already holds (saved after all) are cleared from the slot, not offered.
+    pub fn recoverable(&mut self) -> Vec<Recovery> {
+        let Some(lexicon) = self.lexicon.as_mut() else {
+            return Vec::new();
+        };
+        let found = lexicon.recoverable().and_then(|slots| {
+            slots
+                .into_iter()
+                .map(|autosaved| {
+                    let stored = lexicon.find(&autosaved.id)?;
+                    Ok(Recovery { autosaved, stored })
+                })
+                .collect::<Result<Vec<_>, LexiconError>>()
+        });
+        let recoveries = match found {
+            Ok(recoveries) => recoveries,
+            Err(error) => {
+                self.problems.push(error.into());
+                return Vec::new();
+            }
+        };
+        let (saved, unsaved): (Vec<_>, Vec<_>) =
+            recoveries.into_iter().partition(Recovery::is_already_saved);
+        for recovery in saved {
+            self.discard_autosave(&recovery.autosaved.id);
+        }
+        unsaved
+    }
+
+    /// Empties the autosave slot of `id` (a failure becomes a problem).
+    pub fn discard_autosave(&mut self, id: &EntryId) {
+        self.change(|lexicon| lexicon.discard_autosave(id));
     }
 
     /// Searches again if the text, the page or the lexicon changed since the last search.
@@ -196,6 +269,7 @@ impl LexiconPanel {
             Ok(results) => {
                 self.hits = results.hits;
                 self.total = results.total;
+                self.total_is_exact = results.total_is_exact;
                 self.query_error = None;
             }
             Err(error) => self.query_error = Some(error.to_string()),
@@ -204,7 +278,10 @@ impl LexiconPanel {
     }
 
     /// Runs a change on the lexicon; a failure becomes a problem.
-    fn change<T>(&mut self, f: impl FnOnce(&mut Lexicon) -> Result<T, LexiconError>) -> Option<T> {
+    pub(super) fn change<T>(
+        &mut self,
+        f: impl FnOnce(&mut Lexicon) -> Result<T, LexiconError>,
+    ) -> Option<T> {
         let lexicon = self.lexicon.as_mut()?;
         self.searched = None;
         self.history = None;
@@ -220,8 +297,23 @@ impl LexiconPanel {
     /// Reads the entry `id` and asks the editor to open it.
     fn open(&mut self, id: &EntryId) -> Option<LexiconAction> {
         let entry = self.change(|lexicon| lexicon.get(id))?;
-        self.selected = Some(id.clone());
+        self.selection.select_only(id.clone());
         Some(LexiconAction::Open(Box::new(entry)))
+    }
+
+    /// The entries selected in the result list, in the order they were selected.
+    pub fn selected(&self) -> &[EntryId] {
+        self.selection.entries()
+    }
+
+    /// The query typed in the search box, as the store reads it (`None` when it does not
+    /// parse; the empty box is every entry).
+    pub(super) fn current_query(&self) -> Option<Query> {
+        if self.query.trim().is_empty() {
+            Some(Query::default())
+        } else {
+            Query::parse(&self.query).ok()
+        }
     }
 
     /// Draws the panel.
@@ -251,8 +343,14 @@ impl LexiconPanel {
         if let Some(error) = &self.query_error {
             ui.colored_label(ERROR_COLOR, error);
         }
-        ui.weak(format!("{} of {} entries", self.hits.len(), self.total));
+        let total = if self.total_is_exact {
+            self.total.to_string()
+        } else {
+            format!("{}+", self.total)
+        };
+        ui.weak(format!("{} of {total} entries", self.hits.len()));
         action = action.or(self.results(ui));
+        action = action.or(self.selection_tools(ui));
         action = action.or(self.entry_actions(ui));
         action
     }
@@ -261,6 +359,7 @@ impl LexiconPanel {
     fn results(&mut self, ui: &mut Ui) -> Option<LexiconAction> {
         let mut clicked = None;
         let mut more = false;
+        let click_kind = ClickKind::from_modifiers(ui.input(|i| i.modifiers));
         egui::ScrollArea::vertical()
             .id_salt("lexicon results")
             .auto_shrink([false, true])
@@ -268,7 +367,7 @@ impl LexiconPanel {
             .show(ui, |ui| {
                 for hit in &self.hits {
                     let entry = &hit.entry;
-                    let selected = self.selected.as_ref() == Some(&entry.id);
+                    let selected = self.selection.contains(&entry.id);
                     let response = ui
                         .horizontal(|ui| {
                             let label = ui.selectable_label(selected, &entry.gloss);
@@ -290,14 +389,21 @@ impl LexiconPanel {
                         clicked = Some(entry.id.clone());
                     }
                 }
-                if self.hits.len() < self.total && ui.button("Show more").clicked() {
+                let more_exist = self.hits.len() < self.total || !self.total_is_exact;
+                if more_exist && self.hits.len() >= self.limit && ui.button("Show more").clicked() {
                     more = true;
                 }
             });
         if more {
             self.limit += PAGE_SIZE;
         }
-        clicked.and_then(|id| self.open(&id))
+        let id = clicked?;
+        if click_kind == ClickKind::Only {
+            return self.open(&id);
+        }
+        let list: Vec<EntryId> = self.hits.iter().map(|hit| hit.entry.id.clone()).collect();
+        self.selection.click(&id, click_kind, &list);
+        None
     }
 
     /// New, duplicate, rename, delete, undo delete, history.
@@ -311,7 +417,7 @@ impl LexiconPanel {
                     action = Some(LexiconAction::Open(Box::new(entry)));
                 }
             }
-            let selected = self.selected.clone();
+            let selected = self.selection.anchor().cloned();
             let has_selection = selected.is_some();
             if ui
                 .add_enabled(has_selection, egui::Button::new("Duplicate"))
@@ -338,7 +444,7 @@ impl LexiconPanel {
                 });
                 if deleted.is_some() {
                     self.last_deletion = deleted;
-                    self.selected = None;
+                    self.selection.remove(id);
                     if self.editing.as_ref().is_some_and(|e| &e.id == id) {
                         self.editing = None;
                     }
@@ -352,7 +458,13 @@ impl LexiconPanel {
                 action = self.open(&entry.id);
             }
         });
-        if let Some(id) = self.selected.clone() {
+        if let Some(editing) = self.editing.as_ref().filter(|e| is_gestural_only(e)) {
+            ui.colored_label(
+                WARNING_COLOR,
+                format!("{} is {GESTURAL_READ_ONLY}", editing.data.gloss),
+            );
+        }
+        if let Some(id) = self.selection.anchor().cloned() {
             ui.horizontal(|ui| {
                 let label = ui.label("Gloss of selected");
                 ui.add(

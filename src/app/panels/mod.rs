@@ -2,9 +2,11 @@
 //! tooltip and the drag-and-drop payload of the palette.
 
 pub mod lexicon;
+pub mod lexicon_tools;
 pub mod notation_field;
 pub mod palette;
 pub mod problems;
+pub mod recovery;
 pub mod sigml_tree;
 pub mod signs;
 pub mod structure;
