@@ -108,7 +108,7 @@ fn ctrl_and_shift_clicks_select_several_entries_in_order() {
     harness.run();
     assert_eq!(
         harness.state().lexicon_panel().selected(),
-        &[third.0.clone()]
+        std::slice::from_ref(&third.0)
     );
     // Shift+click adds the whole range between the anchor and the clicked entry.
     harness.get_by_label(&second.1).click();
@@ -263,4 +263,45 @@ fn a_gestural_starter_sign_says_why_it_is_read_only_and_can_be_duplicated() {
         .unwrap();
     assert_eq!(copy.data.unit_xml, original.data.unit_xml);
     assert!(copy.data.unit_xml.is_some());
+}
+
+#[test]
+fn play_selection_performs_the_selected_signs_as_one_sequence_in_order() {
+    let folder = tempfile::tempdir().unwrap();
+    let path = folder.path().join("lexicon.sqlite");
+    drop(open_or_install_starter(&path).expect("the starter lexicon installs"));
+    let mut harness = editor(&path);
+    search(&mut harness, "AMSTERDAM");
+    harness.get_by_label("AMSTERDAM").click();
+    harness.run();
+    harness.get_by_label("Find").click();
+    harness.run();
+    harness.key_press_modifiers(Modifiers::COMMAND, egui::Key::A);
+    harness.get_by_label("Find").type_text("HUIS");
+    harness.run();
+    let second = listed(&harness)[0].1.clone();
+    harness
+        .get_by_label(&second)
+        .click_modifiers(Modifiers::COMMAND);
+    harness.run();
+    assert_eq!(harness.state().lexicon_panel().selected().len(), 2);
+    harness.get_by_label("Play selection").click();
+    harness.run();
+    let preview = harness.state().preview();
+    match preview.source() {
+        signloom::app::preview::PreviewSource::Sequence(signs) => {
+            let glosses: Vec<&str> = signs.iter().map(|(gloss, _)| gloss.as_str()).collect();
+            assert_eq!(glosses, ["AMSTERDAM", second.as_str()]);
+        }
+        other => panic!("the preview plays {other:?}"),
+    }
+    assert!(preview.transport().is_playing());
+    let timings: Vec<&str> = preview
+        .performance()
+        .animation()
+        .signs
+        .iter()
+        .map(|sign| sign.gloss.as_str())
+        .collect();
+    assert_eq!(timings, ["AMSTERDAM", second.as_str()]);
 }

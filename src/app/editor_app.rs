@@ -3,10 +3,10 @@
 //!
 //! Layout: menu bar; the notation field across the top; the palette on the left; the signs of
 //! the file on the right, under the lexicon panel and above the SiGML tree; the problems list at
-//! the bottom; the centre shows the symbol explanation and the sign's structure (the 3D preview
-//! takes it over when the renderer lands).
+//! the bottom; the centre shows the symbol explanation over the live 3D preview.
 
 use super::autosave::Autosaver;
+use super::avatar_state::CurrentAvatar;
 use super::fonts;
 use super::palette::Palette;
 use super::panels::lexicon::{LexiconAction, LexiconPanel};
@@ -14,6 +14,7 @@ use super::panels::notation_field::{self, NameEntry};
 use super::panels::recovery::Recovery;
 use super::panels::signs::SignsAction;
 use super::panels::{self, ERROR_COLOR};
+use super::preview::{Preview, PreviewAction, PreviewSource};
 use super::selection::Selection;
 use super::session::Session;
 use crate::notation::{Diagnostic, Severity, names};
@@ -25,6 +26,9 @@ use std::path::PathBuf;
 pub struct EditorOptions {
     /// Close the window after this many frames (for the window smoke test in CI).
     pub exit_after_frames: Option<u64>,
+    /// Start the preview playing (and looping). The program sets it; tests leave it off so
+    /// the editor settles (`Harness::run`) and they drive the transport themselves.
+    pub autoplay: bool,
 }
 
 /// A message in the status bar: what the last file operation did.
@@ -80,6 +84,9 @@ pub struct EditorApp {
     pub(super) autosaver: Autosaver,
     /// Unsaved edits found in the autosave slot on start, waiting to be offered.
     pub(super) recoveries: Vec<Recovery>,
+    /// The avatar the preview performs on and the sites panel calibrates.
+    pub(super) avatar: CurrentAvatar,
+    preview: Preview,
 }
 
 impl EditorApp {
@@ -87,6 +94,8 @@ impl EditorApp {
     pub fn new(ctx: &egui::Context, session: Session, options: EditorOptions) -> EditorApp {
         fonts::install(ctx);
         ctx.memory_mut(|m| m.request_focus(notation_field::field_id()));
+        let avatar = CurrentAvatar::default();
+        let preview = Preview::new(avatar.avatar(), options.autoplay);
         EditorApp {
             session,
             palette: Palette::default_palette(),
@@ -103,7 +112,26 @@ impl EditorApp {
             lexicon: LexiconPanel::default(),
             autosaver: Autosaver::new(None),
             recoveries: Vec::new(),
+            avatar,
+            preview,
         }
+    }
+
+    /// The live preview (what it performs, the animation, the playhead).
+    pub fn preview(&self) -> &Preview {
+        &self.preview
+    }
+
+    /// The preview's overlay switches (what the Overlays menu toggles).
+    pub fn preview_overlays_mut(&mut self) -> &mut crate::app::preview::Overlays {
+        self.preview.overlays_mut()
+    }
+
+    /// Makes the preview play `source`: [`PreviewSource::Sequence`] for several signs one
+    /// after another (the lexicon panel's multi-selection), [`PreviewSource::CurrentSign`]
+    /// to return to the edited sign.
+    pub fn set_preview_source(&mut self, source: PreviewSource) {
+        self.preview.set_source(source);
     }
 
     /// Shows the lexicon panel on what opening a lexicon gave (the lexicon, or why it could
@@ -154,6 +182,7 @@ impl EditorApp {
                     is_error: false,
                 });
                 self.lexicon.start_editing(entry);
+                self.preview.set_source(PreviewSource::CurrentSign);
             }
             Err(error) => {
                 self.status = Some(StatusMessage {
@@ -161,6 +190,36 @@ impl EditorApp {
                     is_error: true,
                 });
             }
+        }
+    }
+
+    /// Performs `entries` one after another in the preview (the lexicon panel's "Play
+    /// selection"); entries that cannot be performed are left out and named in the status bar.
+    fn play_sequence(&mut self, entries: &[crate::lexicon::Entry]) {
+        let (signs, left_out) = crate::app::lexicon_transfer::performable_sequence(entries);
+        let glosses: Vec<&str> = signs.iter().map(|(gloss, _)| gloss.as_str()).collect();
+        let mut text = if signs.is_empty() {
+            "nothing to play".to_owned()
+        } else {
+            format!("playing {}", glosses.join(", "))
+        };
+        if !left_out.is_empty() {
+            text.push_str(&format!(
+                "; left out (errors in the notation, or not a sign the avatar can perform): {}",
+                left_out.join(", ")
+            ));
+        }
+        self.status = Some(StatusMessage {
+            text,
+            is_error: signs.is_empty() || !left_out.is_empty(),
+        });
+        if signs.is_empty() {
+            return;
+        }
+        self.preview.set_source(PreviewSource::Sequence(signs));
+        if !self.preview.transport().is_playing() {
+            let duration = self.preview.performance().animation().duration();
+            self.preview.transport_mut().toggle_play(duration);
         }
     }
 
@@ -196,6 +255,16 @@ impl EditorApp {
         });
     }
 
+    /// The current avatar (what the preview synthesizes with and the sites panel edits).
+    pub fn current_avatar(&self) -> &CurrentAvatar {
+        &self.avatar
+    }
+
+    /// The current avatar, to edit or switch it.
+    pub fn current_avatar_mut(&mut self) -> &mut CurrentAvatar {
+        &mut self.avatar
+    }
+
     /// The signs being edited.
     pub fn session(&self) -> &Session {
         &self.session
@@ -215,6 +284,11 @@ impl EditorApp {
                 || id == panels::lexicon::search_id()
                 || id == panels::lexicon::rename_id()
         });
+        let typing = text_box_focused || ctx.memory(|m| m.has_focus(notation_field::field_id()));
+        if !typing && ctx.input_mut(|i| i.consume_key(Modifiers::NONE, Key::Space)) {
+            let duration = self.preview.performance().animation().duration();
+            self.preview.transport_mut().toggle_play(duration);
+        }
         if !text_box_focused {
             let redo = ctx
                 .input_mut(|i| i.consume_shortcut(&REDO) || i.consume_shortcut(&REDO_ALTERNATIVE));
@@ -399,6 +473,7 @@ impl EditorApp {
         if self.lexicon.is_shown() {
             match self.lexicon.show(ui) {
                 Some(LexiconAction::Open(entry)) => self.open_entry(*entry),
+                Some(LexiconAction::Play(entries)) => self.play_sequence(&entries),
                 Some(LexiconAction::Report { text, is_error }) => {
                     self.status = Some(StatusMessage { text, is_error });
                 }
@@ -462,13 +537,40 @@ impl EditorApp {
         }
     }
 
-    fn central_panel(&mut self, ui: &mut egui::Ui, hovered: Option<usize>) {
+    fn central_panel(
+        &mut self,
+        ui: &mut egui::Ui,
+        hovered: Option<usize>,
+        render_state: Option<&egui_wgpu::RenderState>,
+    ) {
+        // After the other panels, so this frame's edits are performed in this frame.
+        let elapsed = ui.input(|i| i.stable_dt);
+        self.preview.update(
+            &self.session,
+            self.avatar.avatar(),
+            self.avatar.revision(),
+            elapsed,
+        );
         let doc = self.session.current();
         let explained = hovered.or_else(|| doc.selection().focused_symbol(doc.len()));
         if let Some(index) = panels::structure::show(ui, doc, explained) {
             self.session
                 .current_mut()
                 .select(Selection::range(index..index + 1));
+            ui.memory_mut(|m| m.request_focus(notation_field::field_id()));
+        }
+        ui.separator();
+        let action = self.preview.show(
+            ui,
+            render_state,
+            self.avatar.avatar(),
+            self.avatar.revision(),
+            self.avatar.highlighted_site(),
+        );
+        if let Some(PreviewAction::SelectSpan(span)) = action {
+            self.session
+                .current_mut()
+                .select(Selection::range(span.start..span.end));
             ui.memory_mut(|m| m.request_focus(notation_field::field_id()));
         }
     }
@@ -489,7 +591,7 @@ fn gloss_id() -> Id {
 }
 
 impl eframe::App for EditorApp {
-    fn ui(&mut self, ui: &mut egui::Ui, _frame: &mut eframe::Frame) {
+    fn ui(&mut self, ui: &mut egui::Ui, frame: &mut eframe::Frame) {
         let ctx = ui.ctx().clone();
         self.count_frame(&ctx);
         self.handle_close_request(&ctx);
@@ -518,7 +620,8 @@ impl eframe::App for EditorApp {
             .resizable(true)
             .default_size(SIGNS_PANEL_WIDTH)
             .show(ui, |ui| self.signs_panel(ui));
-        egui::CentralPanel::default().show(ui, |ui| self.central_panel(ui, hovered));
+        let render_state = frame.wgpu_render_state();
+        egui::CentralPanel::default().show(ui, |ui| self.central_panel(ui, hovered, render_state));
 
         self.autosave_tick(&ctx);
         self.confirm_discard(&ctx);

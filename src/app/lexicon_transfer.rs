@@ -2,10 +2,12 @@
 //! with its own connection (one transaction, as `Lexicon::import_paths` does it) and reports
 //! its progress, so the panel can draw a bar while a large file goes in and the window stays
 //! responsive. An export writes a selection, a search result or the whole lexicon as one SiGML
-//! document or one file per sign.
+//! document or one file per sign; [`performable_sequence`] turns selected entries into the
+//! sequence the preview performs.
 
 use crate::lexicon::import::{Duplicates, ImportProgress, ImportReport};
-use crate::lexicon::{Lexicon, LexiconError, Selection, export_files};
+use crate::lexicon::{Entry, Lexicon, LexiconError, Selection, export_files};
+use crate::phonology::SignSpec;
 use std::path::{Path, PathBuf};
 use std::sync::mpsc::{self, Receiver};
 use std::thread::JoinHandle;
@@ -132,4 +134,34 @@ pub fn export(
             ))
         }
     }
+}
+
+/// The entries as (gloss, sign model) for the preview to perform one after another: an HNS
+/// entry lowered from its notation, a gestural entry read from its `hamgestural_sign`. Entries
+/// that cannot be performed (notation with errors, another kind of SiGML unit) are left out and
+/// their glosses returned second, so the caller can say so.
+pub fn performable_sequence(entries: &[Entry]) -> (Vec<(String, SignSpec)>, Vec<String>) {
+    let mut signs = Vec::new();
+    let mut left_out = Vec::new();
+    for entry in entries {
+        let gloss = entry.data.gloss.clone();
+        let spec = if entry.data.hamnosys.is_empty() {
+            entry
+                .data
+                .unit_xml
+                .as_deref()
+                .and_then(|xml| crate::sigml::tree::read(xml).ok())
+                .filter(|tree| tree.root.name == "hamgestural_sign")
+                .map(|tree| crate::sigml::gestural::read_sign(&tree.root).0)
+        } else {
+            let analysis = super::analysis::Analysis::of(&entry.data.hamnosys);
+            (analysis.count(crate::notation::Severity::Error) == 0)
+                .then(|| analysis.gestural().0.clone())
+        };
+        match spec {
+            Some(spec) => signs.push((gloss.clone(), SignSpec { gloss, ..spec })),
+            None => left_out.push(gloss),
+        }
+    }
+    (signs, left_out)
 }

@@ -1,11 +1,14 @@
-//! The egui/eframe editor. Pure state (no egui) lives in [`document`], [`history`], [`autosave`],
-//! [`selection`], [`analysis`], [`palette`], [`completion`] and [`session`], and
-//! is unit-tested on its own; [`panels`] draws it, one file per panel; [`editor_app`] is the
+//! The egui/eframe editor. Pure state (no egui) lives in [`document`], [`history`],
+//! [`selection`], [`entry_selection`], [`analysis`], [`palette`], [`completion`] and
+//! [`session`], and is unit-tested on its own; [`autosave`] decides when the edited lexicon
+//! entry is autosaved and writes it on its own thread, [`lexicon_transfer`] imports and
+//! exports for the lexicon panel; [`panels`] draws it, one file per panel; [`editor_app`] is the
 //! eframe application that lays the panels out and routes their actions into edits.
 
 pub mod analysis;
 pub mod autosave;
 mod autosave_actions;
+pub mod avatar_state;
 pub mod completion;
 pub mod document;
 pub mod editor_app;
@@ -16,9 +19,11 @@ pub mod history;
 pub mod lexicon_transfer;
 pub mod palette;
 pub mod panels;
+pub mod preview;
 pub mod selection;
 pub mod session;
 
+pub use avatar_state::{AvatarEditError, CurrentAvatar};
 pub use document::SignDocument;
 pub use editor_app::{EditorApp, EditorOptions};
 pub use session::Session;

@@ -52,6 +52,8 @@ impl From<LexiconError> for LexiconProblem {
 pub enum LexiconAction {
     /// Edit this entry in the notation editor.
     Open(Box<Entry>),
+    /// Perform these entries one after another in the preview ("Play selection").
+    Play(Vec<Entry>),
     /// Tell the transcriber what an import or export did (or why it failed).
     Report {
         /// The message.

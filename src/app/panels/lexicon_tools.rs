@@ -1,5 +1,5 @@
 //! The lexicon panel's tools for several entries at once: what is selected (Ctrl/Shift+click in
-//! the results), export of the selection, the search result or the whole lexicon (one SiGML
+//! the results), playing the selection as one sequence in the preview, export of the selection, the search result or the whole lexicon (one SiGML
 //! document or one file per sign, through native dialogs), and import of files with a progress
 //! bar while the background import runs.
 
@@ -34,6 +34,17 @@ impl LexiconPanel {
                 1 => "1 selected".to_owned(),
                 n => format!("{n} selected"),
             });
+            if ui
+                .add_enabled(
+                    !self.selection.is_empty(),
+                    egui::Button::new("Play selection"),
+                )
+                .clicked()
+            {
+                let ids = self.selection.entries().to_vec();
+                let entries = self.change(|lexicon| ids.iter().map(|id| lexicon.get(id)).collect());
+                action = entries.map(LexiconAction::Play);
+            }
             ui.menu_button("Export", |ui| {
                 let scopes = [
                     (

@@ -1,0 +1,100 @@
+//! Test helpers for the performer: signs from gestural SiGML text, the built-in avatars,
+//! and measurements on the animation with the avatar's own forward kinematics.
+
+#![allow(dead_code)]
+
+use glam::Vec3;
+use signloom::avatar::{Avatar, AvatarLibrary, JointId};
+use signloom::phonology::SignSpec;
+use signloom::sigml::gestural::read_sign;
+use signloom::sigml::{Item, SignBody, read};
+use signloom::synth::Animation;
+
+/// The two built-in avatars.
+pub fn avatars() -> Vec<Avatar> {
+    let library = AvatarLibrary::standard();
+    ["default", "compact"]
+        .iter()
+        .map(|name| library.load(Some(name)).expect("built-in avatar").1.avatar)
+        .collect()
+}
+
+/// The gestural signs of a SiGML document.
+pub fn gestural(text: &str) -> Vec<SignSpec> {
+    let document = read(text).expect("well-formed SiGML");
+    document
+        .items
+        .iter()
+        .filter_map(|item| match item {
+            Item::Sign(sign) => match &sign.body {
+                SignBody::Gestural(element) => Some(read_sign(element).0),
+                _ => None,
+            },
+            _ => None,
+        })
+        .collect()
+}
+
+/// One gestural sign whose `sign_manual` content is `manual` (flags as attributes).
+pub fn sign(flags: &str, manual: &str) -> SignSpec {
+    let text = format!(
+        "<sigml><hamgestural_sign gloss=\"TEST\"><sign_manual {flags}>{manual}</sign_manual></hamgestural_sign></sigml>"
+    );
+    gestural(&text).remove(0)
+}
+
+/// World positions of `joint` + `offset` over every frame.
+pub fn path(avatar: &Avatar, animation: &Animation, joint: JointId, offset: Vec3) -> Vec<Vec3> {
+    animation
+        .frames()
+        .iter()
+        .map(|pose| {
+            avatar
+                .skeleton
+                .forward_kinematics(pose)
+                .point(joint, offset)
+        })
+        .collect()
+}
+
+/// The joint called `name`.
+pub fn joint(avatar: &Avatar, name: &str) -> JointId {
+    avatar.skeleton.joint(name).expect("joint")
+}
+
+/// The end site `name` as (parent joint, offset).
+pub fn end_site(avatar: &Avatar, name: &str) -> (JointId, Vec3) {
+    let site = avatar
+        .skeleton
+        .end_sites()
+        .iter()
+        .find(|s| s.name == name)
+        .expect("end site");
+    (site.parent, site.offset)
+}
+
+/// A sign from HamNoSys symbol names ("finger2,extfingeru,palml,nose,touch"), lowered with
+/// the notation spans.
+pub fn hamnosys(names: &str) -> signloom::synth::perform::SignInput {
+    let converted = signloom::notation::names::from_names(names);
+    assert!(
+        converted
+            .diagnostics
+            .iter()
+            .all(|d| d.severity != signloom::notation::Severity::Error),
+        "{names}: {:?}",
+        converted.diagnostics
+    );
+    let parsed = signloom::notation::parse(&converted.text);
+    assert!(parsed.is_ok(), "{names}: {:?}", parsed.diagnostics);
+    let (spec, _, spans) = signloom::phonology::lower_parsed_located("TEST", &parsed);
+    signloom::synth::perform::SignInput { spec, spans }
+}
+
+/// Options without ambient motion (exact positions).
+pub fn still() -> signloom::synth::perform::PerformOptions {
+    signloom::synth::perform::PerformOptions {
+        ambient: false,
+        ..Default::default()
+    }
+}
