@@ -281,11 +281,15 @@ fn an_editor_killed_with_sigkill_leaves_its_unsaved_edit_to_recover() {
     let lines = BufReader::new(child.stdout.take().unwrap()).lines();
     let edited = lines
         .map_while(Result::ok)
-        .find_map(|line| line.strip_prefix("AUTOSAVED ").map(str::to_owned))
+        // libtest writes "test child_editor ... " before the test runs, on the same line.
+        .find_map(|line| {
+            line.split_once("AUTOSAVED ")
+                .map(|(_, text)| text.to_owned())
+        })
         .expect("the child autosaves its edit");
     child.kill().unwrap(); // SIGKILL on Unix
     child.wait().unwrap();
-    assert_ne!(edited, stored.data.hamnosys);
+    assert_eq!(edited, format!("{}\u{E001}", stored.data.hamnosys));
 
     let mut harness = editor(&path);
     assert_eq!(harness.state().pending_recoveries().len(), 1);

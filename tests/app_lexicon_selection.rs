@@ -76,20 +76,22 @@ fn listed(harness: &Harness<'_, EditorApp>) -> Vec<(EntryId, String)> {
         .collect()
 }
 
+/// A lexicon holding the NGT starter lexicon (66 signs, every gloss once).
+fn starter_lexicon() -> (TempDir, PathBuf) {
+    let folder = tempfile::tempdir().unwrap();
+    let path = folder.path().join("lexicon.sqlite");
+    drop(open_or_install_starter(&path).expect("the starter lexicon installs"));
+    (folder, path)
+}
+
 #[test]
 fn ctrl_and_shift_clicks_select_several_entries_in_order() {
-    let (_folder, path) = hearai_lexicon();
+    let (_folder, path) = starter_lexicon();
     let mut harness = editor(&path);
-    search(&mut harness, "DomThumb");
     let shown = listed(&harness);
-    assert!(shown.len() >= 4, "{shown:?}");
-    // Glosses that appear once in the list, to click them by label.
-    let unique: Vec<&(EntryId, String)> = shown
-        .iter()
-        .filter(|(_, g)| shown.iter().filter(|(_, h)| h == g).count() == 1)
-        .collect();
-    assert!(unique.len() >= 3, "{shown:?}");
-    let (first, second, third) = (unique[0], unique[1], unique[2]);
+    assert!(shown.len() >= 3, "{shown:?}");
+    // The first rows: those the list shows without scrolling.
+    let (first, second, third) = (&shown[0], &shown[1], &shown[2]);
     harness.get_by_label(&third.1).click();
     harness.run();
     harness
@@ -110,21 +112,19 @@ fn ctrl_and_shift_clicks_select_several_entries_in_order() {
         harness.state().lexicon_panel().selected(),
         std::slice::from_ref(&third.0)
     );
-    // Shift+click adds the whole range between the anchor and the clicked entry.
-    harness.get_by_label(&second.1).click();
+    // Shift+click adds the whole range between the anchor and the clicked entry, in list
+    // order after what was selected.
+    harness.get_by_label(&third.1).click();
     harness.run();
     harness
-        .get_by_label(&third.1)
+        .get_by_label(&first.1)
         .click_modifiers(Modifiers::SHIFT);
     harness.run();
-    let from = shown.iter().position(|e| e.0 == second.0).unwrap();
-    let to = shown.iter().position(|e| e.0 == third.0).unwrap();
-    let (low, high) = (from.min(to), from.max(to));
-    let mut selected = harness.state().lexicon_panel().selected().to_vec();
-    selected.sort();
-    let mut range: Vec<EntryId> = shown[low..=high].iter().map(|e| e.0.clone()).collect();
-    range.sort();
-    assert_eq!(selected, range);
+    assert_eq!(
+        harness.state().lexicon_panel().selected(),
+        &[third.0.clone(), first.0.clone(), second.0.clone()]
+    );
+    assert!(harness.query_by_label("3 selected").is_some());
 }
 
 #[test]
@@ -238,9 +238,7 @@ fn an_import_runs_in_the_background_with_a_bar_and_reports_what_came_in() {
 
 #[test]
 fn a_gestural_starter_sign_says_why_it_is_read_only_and_can_be_duplicated() {
-    let folder = tempfile::tempdir().unwrap();
-    let path = folder.path().join("lexicon.sqlite");
-    drop(open_or_install_starter(&path).expect("the starter lexicon installs"));
+    let (_folder, path) = starter_lexicon();
     let mut harness = editor(&path);
     search(&mut harness, "AMSTERDAM");
     harness.get_by_label("AMSTERDAM").click();
@@ -267,9 +265,7 @@ fn a_gestural_starter_sign_says_why_it_is_read_only_and_can_be_duplicated() {
 
 #[test]
 fn play_selection_performs_the_selected_signs_as_one_sequence_in_order() {
-    let folder = tempfile::tempdir().unwrap();
-    let path = folder.path().join("lexicon.sqlite");
-    drop(open_or_install_starter(&path).expect("the starter lexicon installs"));
+    let (_folder, path) = starter_lexicon();
     let mut harness = editor(&path);
     search(&mut harness, "AMSTERDAM");
     harness.get_by_label("AMSTERDAM").click();
@@ -286,7 +282,8 @@ fn play_selection_performs_the_selected_signs_as_one_sequence_in_order() {
     harness.run();
     assert_eq!(harness.state().lexicon_panel().selected().len(), 2);
     harness.get_by_label("Play selection").click();
-    harness.run();
+    // The preview plays on (it keeps repainting): a few frames, not `run`.
+    harness.run_steps(3);
     let preview = harness.state().preview();
     match preview.source() {
         signloom::app::preview::PreviewSource::Sequence(signs) => {

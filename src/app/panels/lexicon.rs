@@ -361,7 +361,7 @@ impl LexiconPanel {
     fn results(&mut self, ui: &mut Ui) -> Option<LexiconAction> {
         let mut clicked = None;
         let mut more = false;
-        let click_kind = ClickKind::from_modifiers(ui.input(|i| i.modifiers));
+        let click_kind = ClickKind::from_modifiers(click_modifiers(ui));
         egui::ScrollArea::vertical()
             .id_salt("lexicon results")
             .auto_shrink([false, true])
@@ -564,6 +564,26 @@ fn file_name(lexicon: &Lexicon) -> String {
         .path()
         .file_name()
         .map_or_else(String::new, |name| name.to_string_lossy().into_owned())
+}
+
+/// The modifiers held when the primary button was released this frame (what a click was made
+/// with), or those held now.
+fn click_modifiers(ui: &Ui) -> egui::Modifiers {
+    ui.input(|i| {
+        i.events
+            .iter()
+            .rev()
+            .find_map(|event| match event {
+                egui::Event::PointerButton {
+                    button: egui::PointerButton::Primary,
+                    pressed: false,
+                    modifiers,
+                    ..
+                } => Some(*modifiers),
+                _ => None,
+            })
+            .unwrap_or(i.modifiers)
+    })
 }
 
 /// "1 error", "2 errors".
