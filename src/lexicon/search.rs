@@ -13,9 +13,11 @@
 //! symbols and pairs use the symbol posting table (`entry_symbol`), which also holds the
 //! symbols a gestural sign's attributes name, so handshape/location/movement filters find
 //! gestural signs too (a symbol *sequence* needs HamNoSys text). A page is filled one rank
-//! tier at a time, each with its own `LIMIT`/`OFFSET` in gloss order (the exact and prefix
-//! tiers by a `gloss_fold` range), so a page of 50 never ranks every match of a broad search;
-//! the total is counted only up to [`TOTAL_COUNT_CAP`].
+//! tier at a time, each with its own `LIMIT`/`OFFSET` in gloss order, and each read through
+//! its own driver (`tiers`): the exact and prefix tiers by a `gloss_fold` range, the tag tier
+//! and a filtered listing by their postings, which are keyed in gloss order, so a page of 50
+//! never ranks or sorts every match of a broad search. Tiers are counted one by one until
+//! [`TOTAL_COUNT_CAP`]; a page skips the tiers it knows are empty or wholly before it.
 
 use super::entry::{EntryId, Status, Timestamp};
 use super::error::LexiconError;
@@ -46,7 +48,7 @@ impl Page {
     }
 }
 
-/// Why an entry was found, in rank order (the discriminant is the SQL rank).
+/// Why an entry was found, best first.
 #[derive(Clone, Copy, Debug, PartialEq, Eq, PartialOrd, Ord)]
 pub enum MatchKind {
     /// The gloss is the text.
