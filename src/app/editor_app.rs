@@ -6,11 +6,13 @@
 //! the bottom; the centre shows the symbol explanation over the live 3D preview. The left
 //! panel's "Sites" tab swaps the palette for the avatar picker and the sites panel.
 
+use super::autosave::Autosaver;
 use super::avatar_state::CurrentAvatar;
 use super::fonts;
 use super::palette::Palette;
 use super::panels::lexicon::{LexiconAction, LexiconPanel};
 use super::panels::notation_field::{self, NameEntry};
+use super::panels::recovery::Recovery;
 use super::panels::signs::SignsAction;
 use super::panels::sites::SitesPanel;
 use super::panels::{self, ERROR_COLOR};
@@ -83,6 +85,10 @@ pub struct EditorApp {
     /// The manual elements highlighted in the SiGML tree last frame (to scroll when it moves).
     tree_highlight: std::ops::Range<usize>,
     pub(super) lexicon: LexiconPanel,
+    /// Writes the edited entry to the lexicon's autosave slot.
+    pub(super) autosaver: Autosaver,
+    /// Unsaved edits found in the autosave slot on start, waiting to be offered.
+    pub(super) recoveries: Vec<Recovery>,
     /// The avatar the preview performs on and the sites panel calibrates.
     pub(super) avatar: CurrentAvatar,
     /// Where avatar names are looked up (the picker's list).
@@ -112,6 +118,8 @@ impl EditorApp {
             title: String::new(),
             tree_highlight: 0..0,
             lexicon: LexiconPanel::default(),
+            autosaver: Autosaver::new(None),
+            recoveries: Vec::new(),
             avatar,
             avatar_library: AvatarLibrary::default(),
             sites: SitesPanel::default(),
@@ -138,18 +146,26 @@ impl EditorApp {
 
     /// Shows the lexicon panel on what opening a lexicon gave (the lexicon, or why it could
     /// not be opened, which is listed in the problems). Without it the editor has no lexicon,
-    /// which keeps tests independent of the user's data directory.
+    /// which keeps tests independent of the user's data directory. Unsaved edits left in the
+    /// lexicon's autosave slot (a crash) are offered for recovery.
     pub fn with_lexicon(
         mut self,
         opened: Result<crate::lexicon::Lexicon, crate::lexicon::LexiconError>,
     ) -> EditorApp {
         self.lexicon = LexiconPanel::new(opened);
+        self.autosaver = Autosaver::new(self.lexicon.lexicon().map(|l| l.path().to_path_buf()));
+        self.recoveries = self.lexicon.recoverable();
         self
     }
 
     /// The lexicon panel (its lexicon, results and the entry being edited).
     pub fn lexicon_panel(&self) -> &LexiconPanel {
         &self.lexicon
+    }
+
+    /// The lexicon panel, to export or import as its menu does once a file dialog answered.
+    pub fn lexicon_panel_mut(&mut self) -> &mut LexiconPanel {
+        &mut self.lexicon
     }
 
     /// Loads a lexicon entry into the notation editor, unless that would lose unsaved edits.
@@ -176,6 +192,7 @@ impl EditorApp {
                     is_error: false,
                 });
                 self.lexicon.start_editing(entry);
+                self.preview.set_source(PreviewSource::CurrentSign);
             }
             Err(error) => {
                 self.status = Some(StatusMessage {
@@ -183,6 +200,36 @@ impl EditorApp {
                     is_error: true,
                 });
             }
+        }
+    }
+
+    /// Performs `entries` one after another in the preview (the lexicon panel's "Play
+    /// selection"); entries that cannot be performed are left out and named in the status bar.
+    fn play_sequence(&mut self, entries: &[crate::lexicon::Entry]) {
+        let (signs, left_out) = crate::app::lexicon_transfer::performable_sequence(entries);
+        let glosses: Vec<&str> = signs.iter().map(|(gloss, _)| gloss.as_str()).collect();
+        let mut text = if signs.is_empty() {
+            "nothing to play".to_owned()
+        } else {
+            format!("playing {}", glosses.join(", "))
+        };
+        if !left_out.is_empty() {
+            text.push_str(&format!(
+                "; left out (errors in the notation, or not a sign the avatar can perform): {}",
+                left_out.join(", ")
+            ));
+        }
+        self.status = Some(StatusMessage {
+            text,
+            is_error: signs.is_empty() || !left_out.is_empty(),
+        });
+        if signs.is_empty() {
+            return;
+        }
+        self.preview.set_source(PreviewSource::Sequence(signs));
+        if !self.preview.transport().is_playing() {
+            let duration = self.preview.performance().animation().duration();
+            self.preview.transport_mut().toggle_play(duration);
         }
     }
 
@@ -202,6 +249,7 @@ impl EditorApp {
         self.status = Some(match self.lexicon.save_editing(&gloss, &text) {
             Ok(saved) => {
                 self.session.current_mut().mark_saved();
+                self.autosaver.clear(&saved.id);
                 StatusMessage {
                     text: format!(
                         "saved {} to the lexicon (version {})",
@@ -456,8 +504,13 @@ impl EditorApp {
 
     fn signs_panel(&mut self, ui: &mut egui::Ui) {
         if self.lexicon.is_shown() {
-            if let Some(LexiconAction::Open(entry)) = self.lexicon.show(ui) {
-                self.open_entry(*entry);
+            match self.lexicon.show(ui) {
+                Some(LexiconAction::Open(entry)) => self.open_entry(*entry),
+                Some(LexiconAction::Play(entries)) => self.play_sequence(&entries),
+                Some(LexiconAction::Report { text, is_error }) => {
+                    self.status = Some(StatusMessage { text, is_error });
+                }
+                None => {}
             }
             ui.separator();
         }
@@ -577,6 +630,7 @@ impl eframe::App for EditorApp {
         self.handle_close_request(&ctx);
         self.handle_dropped_files(&ctx);
         self.handle_shortcuts(&ctx);
+        self.recovery_dialog(&ctx);
 
         egui::Panel::top("menu").show(ui, |ui| self.menu_bar(ui));
         let hovered = egui::Panel::top("notation")
@@ -603,6 +657,7 @@ impl eframe::App for EditorApp {
         egui::CentralPanel::default().show(ui, |ui| self.central_panel(ui, hovered, render_state));
         self.select_site_clicked_in_preview(&ctx);
 
+        self.autosave_tick(&ctx);
         self.confirm_discard(&ctx);
         self.show_file_drop_hint(&ctx);
         self.update_title(&ctx);

@@ -1,18 +1,25 @@
 //! The egui/eframe editor. Pure state (no egui) lives in [`document`], [`history`],
-//! [`selection`], [`analysis`], [`palette`], [`completion`], [`session`], [`avatar_state`]
-//! (the current avatar and its calibration), [`site_history`] and [`site_list`], and
-//! is unit-tested on its own; [`panels`] draws it, one file per panel; [`editor_app`] is the
-//! eframe application that lays the panels out and routes their actions into edits.
+//! [`selection`], [`entry_selection`], [`analysis`], [`palette`], [`completion`],
+//! [`session`], [`avatar_state`] (the current avatar and its calibration), [`site_history`]
+//! and [`site_list`], and is unit-tested on its own; [`autosave`] decides when the edited
+//! lexicon entry is autosaved and writes it on its own thread, [`lexicon_transfer`] imports
+//! and exports for the lexicon panel; [`panels`] draws it, one file per panel;
+//! [`editor_app`] is the eframe application that lays the panels out and routes their
+//! actions into edits.
 
 pub mod analysis;
+pub mod autosave;
+mod autosave_actions;
 mod avatar_actions;
 pub mod avatar_state;
 pub mod completion;
 pub mod document;
 pub mod editor_app;
+pub mod entry_selection;
 mod file_actions;
 pub mod fonts;
 pub mod history;
+pub mod lexicon_transfer;
 pub mod palette;
 pub mod panels;
 pub mod preview;

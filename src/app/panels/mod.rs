@@ -3,9 +3,11 @@
 
 pub mod avatar_picker;
 pub mod lexicon;
+pub mod lexicon_tools;
 pub mod notation_field;
 pub mod palette;
 pub mod problems;
+pub mod recovery;
 pub mod sigml_tree;
 pub mod signs;
 pub mod sites;
