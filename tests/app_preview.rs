@@ -12,6 +12,10 @@ use signloom::phonology::SignSpec;
 
 /// A sign with a movement: flat hand, fingers up, palm left, at the chest, moving out.
 const MOVING: &str = "MOVING\thamflathand,hamextfingeru,hampalml,hamchest,hammoveo\n";
+/// The same sign with its orientation relative to the movement, which the performer does
+/// not perform (it says so, on the `hamorirelative` symbol, at the posture's time).
+const RELATIVE: &str =
+    "RELATIVE\thamflathand,hamextfingeru,hamorirelative,hampalml,hamchest,hammoveo\n";
 
 fn editor(text: &str) -> Harness<'static, EditorApp> {
     let session = Session::from_text(text, None);
@@ -240,7 +244,7 @@ fn hovering_a_site_dot_names_the_site() {
 
 #[test]
 fn clicking_a_synthesis_warning_moves_the_playhead_to_it_and_selects_its_symbols() {
-    let mut harness = editor(MOVING);
+    let mut harness = editor(RELATIVE);
     let warning = harness
         .state()
         .preview()
@@ -250,7 +254,7 @@ fn clicking_a_synthesis_warning_moves_the_playhead_to_it_and_selects_its_symbols
         .iter()
         .find(|w| w.time.is_some_and(|t| t > 0.0) && w.span.is_some())
         .cloned()
-        .expect("this sign's synthesis has a timed warning located on the notation");
+        .expect("the relative orientation is reported at a time, on its symbol");
     let label = format!("{}: {}", warning.kind.as_str(), warning.message);
     harness
         .query_by(|node| node.label().is_some_and(|l| l.ends_with(&label)))

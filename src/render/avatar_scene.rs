@@ -3,6 +3,7 @@
 //! knows the avatar types.
 
 use crate::avatar::{Avatar, BodyPart, Pose, Shape as BodyShape, Side, WorldPose};
+use crate::render::body_fillers::filler_parts;
 use crate::render::camera::{CameraPreset, Framing};
 use crate::render::colour::Colour;
 use crate::render::scene::{OverlayLayer, Scene, Shape};
@@ -51,7 +52,8 @@ fn part_colour(part: &BodyPart) -> Colour {
         .or_else(|| name.strip_prefix("r_"))
         .unwrap_or(name);
     match unsided {
-        "chest" | "abdomen" | "pelvis" | "upperarm" => CLOTHING,
+        "chest" | "abdomen" | "pelvis" | "upperarm" | "chest_block" | "waist_block"
+        | "shoulder_bar" => CLOTHING,
         _ if unsided.ends_with("_middle") => SKIN_ALTERNATE,
         _ if unsided.starts_with("digit1_proximal") => SKIN_ALTERNATE,
         _ => SKIN,
@@ -126,11 +128,14 @@ fn palm_surface(part: &BodyPart, world: &WorldPose) -> Option<Shape> {
     ))
 }
 
-/// The posed body as shapes: one per body part, plus the palm surfaces.
+/// The posed body as shapes: one per body part, the drawn-only fillers that join them
+/// (`body_fillers`), and the palm surfaces.
 pub fn body_shapes(avatar: &Avatar, world: &WorldPose) -> Vec<Shape> {
     let parts = avatar.geometry.parts();
+    let fillers = filler_parts(avatar);
     parts
         .iter()
+        .chain(&fillers)
         .map(|part| posed_shape(part, world))
         .chain(parts.iter().filter_map(|part| palm_surface(part, world)))
         .collect()
@@ -256,8 +261,8 @@ mod tests {
         let scene = scene_from_pose(&avatar, &Pose::rest(&avatar.skeleton));
         assert_eq!(
             scene.shapes.len(),
-            avatar.geometry.parts().len() + 2 + EYE_SITES.len(),
-            "every part, two palm surfaces, two eyes"
+            avatar.geometry.parts().len() + filler_parts(&avatar).len() + 2 + EYE_SITES.len(),
+            "every part, every filler, two palm surfaces, two eyes"
         );
         assert_eq!(scene.overlays[0].points.len(), avatar.sites.len());
         scene.validate().expect("the default avatar is drawable");

@@ -10,6 +10,7 @@
 
 pub mod animation_overlays;
 pub mod avatar_scene;
+mod body_fillers;
 pub mod camera;
 pub mod colour;
 mod error;
