@@ -2,7 +2,7 @@
 //! neutral-space grid, with sides, "between", behind, approximate, and the distance the
 //! contact asks for.
 //!
-//! Rules (sources in `docs/synthesis.md` §6):
+//! Rules (sources in `docs/synthesis.md` §7):
 //! * A site is found by its gestural words (`avatar::site_names`). Sides are the notation's
 //!   (right = dominant) and are mirrored for a left-dominant signer and for the non-dominant
 //!   hand of a symmetric sign. A sided site (ear, earlobe, cheek) without a side is the one
