@@ -10,6 +10,8 @@
 //!   its own side's `at` site (two hands cannot share one point).
 //! * `behind` takes the back of the body at that level (`head_back` for face sites).
 //! * Between two sites: the mean of their points and normals.
+//! * A `beside` site at a trunk level is met from outside, along the outward lateral
+//!   normal (it lies in the air beside the arm; the body is on its inner side).
 //! * The hand part is put on the site's outward normal at the contact's distance: touch 0,
 //!   close `distances.close`, arm's length `distances.far`, nothing notated
 //!   `distances.unspecified` (`avatar::ContactDistances`).
@@ -264,9 +266,26 @@ fn anchor(
         .site(&name)
         .ok_or_else(|| format!("this avatar has no site `{name}`"))?;
     Ok(match body_location(site) {
-        Some(_) => Anchor::Fixed(found.rest_position(&avatar.skeleton), found.normal),
+        Some(location) => {
+            let normal =
+                trunk_beside_side(location, side, behind).map_or(found.normal, |s| s.lateral());
+            Anchor::Fixed(found.rest_position(&avatar.skeleton), normal)
+        }
         None => Anchor::OtherLimb(found.clone()),
     })
+}
+
+/// The side of a trunk-level `beside` site (shoulders … below the stomach, not behind). Such
+/// a site lies in the air outside the hanging upper arm, level with the trunk's front: the
+/// body is on its inner side, so the hand meets it from outside, along the outward lateral
+/// normal, with the side of the hand that faces the body. Along the trunk's front normal
+/// instead, the part "first to touch" is the one furthest back (the wrist of a hand pointing
+/// forward), and the hand ended a hand length out in front of the site (HearAI "autobus").
+fn trunk_beside_side(location: BodyLocation, side: Option<SiteSide>, behind: bool) -> Option<Side> {
+    let lateral = side.and_then(lateral_of)?;
+    (crate::avatar::NEUTRAL_HEIGHTS.contains(&location) && lateral.is_beside() && !behind)
+        .then(|| lateral.side())
+        .flatten()
 }
 
 fn single(names: Result<Vec<String>, crate::avatar::LookupError>) -> Result<String, String> {

@@ -1,0 +1,85 @@
+//! What a viewer sees of the performer's targets, on real signs: the hand ends where the
+//! notation puts it, and the target marks describe only placed hands.
+
+mod perform_support;
+
+use std::path::PathBuf;
+
+use glam::Vec3;
+use perform_support::*;
+use signloom::avatar::Avatar;
+use signloom::synth::Side;
+use signloom::synth::perform::{SignInput, perform};
+
+fn corpus(path: &str) -> String {
+    let path = PathBuf::from(env!("CARGO_MANIFEST_DIR"))
+        .join("tests/corpora")
+        .join(path);
+    std::fs::read_to_string(path).expect("corpus file")
+}
+
+/// A sign of the HearAI example list (`ID START END N GLOSS HAMNOSYS`), by gloss.
+fn hearai(gloss: &str) -> SignInput {
+    let text = corpus("hearai/hamnosys_example.txt");
+    let hamnosys = text
+        .lines()
+        .map(|line| line.split(' ').collect::<Vec<_>>())
+        .find(|fields| fields.get(4) == Some(&gloss))
+        .and_then(|fields| fields.get(5).map(|h| h.to_string()))
+        .expect("gloss in the corpus");
+    let parsed = signloom::notation::parse(&hamnosys);
+    assert!(parsed.is_ok(), "{gloss} parses");
+    let (spec, _, spans) = signloom::phonology::lower_parsed_located(gloss, &parsed);
+    SignInput { spec, spans }
+}
+
+/// World position of the site `name` on the pose at `t`.
+fn site_at(avatar: &Avatar, animation: &signloom::synth::Animation, name: &str, t: f32) -> Vec3 {
+    let site = avatar.site(name).expect("site");
+    let world = avatar.skeleton.forward_kinematics(&animation.sample(t));
+    site.world(&world).0
+}
+
+/// HearAI "autobus": fist, fingers out, palm left, beside the stomach (right), touch. The
+/// site beside the trunk is in the air outside the arm; the hand meets it from outside with
+/// the side that faces the body, so the fist sits beside the stomach. Met along the trunk's
+/// front normal instead, the wrist went to the site and the fist stood a hand length in
+/// front of it (knuckles 85 mm ahead of the site; now 9 mm).
+#[test]
+fn autobus_fist_sits_beside_the_stomach_not_out_in_front() {
+    for avatar in avatars() {
+        let animation = perform(&avatar, &[hearai("autobus")], &still());
+        let mark = animation
+            .targets
+            .iter()
+            .find(|m| m.side == Side::Right)
+            .expect("a target for the right hand");
+        let beside = avatar.site("stomach_right_beside").expect("site");
+        let site = beside.rest_position(&avatar.skeleton);
+        assert!((mark.position - site).length() < 0.01, "{}", mark.label);
+        let world = avatar
+            .skeleton
+            .forward_kinematics(&animation.sample(mark.time));
+        let knuckles = world.point(joint(&avatar, "r_metacarpophalangeal_3"), Vec3::ZERO);
+        let palm = site_at(&avatar, &animation, "r_palm", mark.time);
+        let ahead = knuckles.z - site.z;
+        println!(
+            "{}: knuckles {:.0} mm ahead of the site, palm centre {:.0} mm outside it",
+            avatar.name,
+            ahead * 1000.0,
+            (site.x - palm.x) * 1000.0
+        );
+        assert!(
+            ahead < 0.03,
+            "{}: the knuckles are {:.0} mm in front of the site ({})",
+            avatar.name,
+            ahead * 1000.0,
+            mark.label
+        );
+        assert!(
+            palm.x < site.x,
+            "{}: the fist is outside the site, away from the body",
+            avatar.name
+        );
+    }
+}
