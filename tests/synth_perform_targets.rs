@@ -83,3 +83,104 @@ fn autobus_fist_sits_beside_the_stomach_not_out_in_front() {
         );
     }
 }
+
+fn ngt(gloss: &str) -> Vec<SignInput> {
+    gestural(&corpus(&format!("ngt-gestural/{gloss}.sigml")))
+        .into_iter()
+        .map(SignInput::unlocated)
+        .collect()
+}
+
+/// HearAI "matka": a one-handed sign, close to the lips, a small fast movement out ending in
+/// `hamtouch`, repeated. The bare contact has no other hand to meet: the hand touches its
+/// own place again. Read as a two-hand constellation, it brought the idle left hand up to
+/// the chest, marked it there, and pulled the right hand down to it.
+#[test]
+fn matka_touches_the_lips_again_and_leaves_the_other_hand_at_rest() {
+    for avatar in avatars() {
+        let animation = perform(&avatar, &[hearai("matka")], &still());
+        assert!(
+            animation.targets.iter().all(|m| m.side == Side::Right),
+            "{}: marks for a hand the sign does not use: {:?}",
+            avatar.name,
+            animation
+                .targets
+                .iter()
+                .filter(|m| m.side == Side::Left)
+                .map(|m| &m.label)
+                .collect::<Vec<_>>()
+        );
+        let left_wrist = path(
+            &avatar,
+            &animation,
+            joint(&avatar, "l_radiocarpal"),
+            Vec3::ZERO,
+        );
+        let drift = left_wrist
+            .iter()
+            .map(|p| p.distance(left_wrist[0]))
+            .fold(0.0, f32::max);
+        assert!(
+            drift < 0.01,
+            "{}: the left hand moved {drift} m",
+            avatar.name
+        );
+        let touches: Vec<_> = animation
+            .targets
+            .iter()
+            .filter(|m| m.wanted_distance == 0.0)
+            .collect();
+        assert_eq!(
+            touches.len(),
+            2,
+            "{}: one touch per performance",
+            avatar.name
+        );
+        for mark in touches {
+            assert!(mark.label.starts_with("lips"), "{}", mark.label);
+            let world = avatar
+                .skeleton
+                .forward_kinematics(&animation.sample(mark.time));
+            let miss = world
+                .point(mark.hand_joint, mark.hand_offset)
+                .distance(mark.position);
+            assert!(
+                miss < 0.005,
+                "{}: {} missed by {miss} m",
+                avatar.name,
+                mark.label
+            );
+        }
+    }
+}
+
+/// NGT DOKTER: fingers close to the chin, a small movement in ending in touch. The target
+/// notates no orientation, so the hand keeps the one it has; read alone, the target asked for
+/// the default orientation, 88° away, and the hand turned over on its way to the chin.
+#[test]
+fn a_target_without_orientation_keeps_the_hands_orientation() {
+    for avatar in avatars() {
+        let animation = perform(&avatar, &ngt("DOKTER"), &still());
+        let first = animation.targets[0].hand_rotation.expect("notated");
+        assert!(animation.targets.len() >= 2);
+        for mark in &animation.targets[1..] {
+            let wanted = mark.hand_rotation.expect("notated");
+            let angle = wanted.angle_between(first).to_degrees();
+            assert!(
+                angle < 1.0,
+                "{}: {} turned {angle}°",
+                avatar.name,
+                mark.label
+            );
+        }
+        assert!(
+            !animation
+                .warnings
+                .iter()
+                .any(|w| w.message.contains("is notated")),
+            "{}: {:?}",
+            avatar.name,
+            animation.warnings
+        );
+    }
+}

@@ -107,7 +107,10 @@ pub(super) fn resolve(
         placer.dominant_side()
     };
     let b_side = a_side.opposite();
-    let a_config = config::dominant_config(posture, cx.left_dominant);
+    let a_config = carried(
+        previous.map(|p| &p.dominant),
+        config::dominant_config(posture, cx.left_dominant),
+    );
     cx.partner = Some((a_side, a_config.clone()));
     let previous_a = previous.map(|p| p.dominant.clone());
     let previous_b = previous.and_then(|p| p.nondominant.clone());
@@ -120,6 +123,10 @@ pub(super) fn resolve(
         a_side,
         previous_a,
         previous_b.clone(),
+    );
+    let b_own = carried(
+        previous_b.as_ref(),
+        other_config(posture, flags, cx.left_dominant),
     );
     if flags.holdover {
         b_plan = match previous_b {
@@ -137,10 +144,10 @@ pub(super) fn resolve(
     let b_config = match &b_plan {
         Some(Plan::Base(target)) => {
             let mut c = base_config(target.as_ref());
-            c.overlay(&other_config(posture, flags, cx.left_dominant));
+            c.overlay(&b_own);
             c
         }
-        _ => other_config(posture, flags, cx.left_dominant),
+        _ => b_own,
     };
     let (dominant, nondominant) = match &b_plan {
         // The other hand's location is on this one: this one first.
@@ -181,6 +188,38 @@ pub(super) fn resolve(
     }
 }
 
+/// The configuration a posture gives a hand that was already placed. A target posture
+/// (`tgt_motion`, a movement ending somewhere) notates only what changes; without a
+/// handshape of its own it keeps the hand's shape and each orientation it does not notate
+/// (finger direction, palm), as performed at the previous posture. Read alone, it turned
+/// the hand to the default orientation at every target (NGT DOKTER: 88° off at the chin). A
+/// posture with a handshape (a sign's start, a handshape change) is taken as written.
+fn carried(previous: Option<&HandState>, own: HandConfig) -> HandConfig {
+    let Some(previous) = previous.map(|p| &p.config) else {
+        return own;
+    };
+    if own.handshape.is_some() {
+        return own;
+    }
+    let mut config = previous.clone();
+    config.overlay(&own);
+    // A newly notated direction replaces the old one with its qualifiers (overlay would
+    // keep the old second direction and or the flags).
+    if own.ext_finger_dir.is_some() {
+        config.second_ext_finger_dir = own.second_ext_finger_dir;
+        config.abs_ext_finger_dir = own.abs_ext_finger_dir;
+        config.rel_ext_finger_dir = own.rel_ext_finger_dir;
+        config.approx_ext_finger_dir = own.approx_ext_finger_dir;
+    }
+    if own.palm_dir.is_some() {
+        config.second_palm_dir = own.second_palm_dir;
+        config.abs_palm_dir = own.abs_palm_dir;
+        config.rel_palm_dir = own.rel_palm_dir;
+        config.approx_palm_dir = own.approx_palm_dir;
+    }
+    config
+}
+
 fn spot_of(state: &HandState) -> Spot {
     Spot {
         target: state.target,
@@ -203,6 +242,14 @@ fn plans(
     let b_side = a_side.opposite();
     let two_handed = flags.both_hands || config::has_split(posture);
     let location = match (&posture.location, previous_a) {
+        (Some(Location::Constellation(pair)), Some(previous))
+            if !two_handed && pair.pair.is_none() && pair.at.is_none() =>
+        {
+            return (
+                Plan::Same(retouched(cx.avatar, previous, pair.contact)),
+                None,
+            );
+        }
         (Some(location), _) => location.clone(),
         (None, Some(previous)) => {
             // A target that says nothing about the location keeps both hands where they are.
@@ -279,6 +326,27 @@ fn plans(
                 (Plan::Body(default, a_reading), b)
             }
         },
+    }
+}
+
+/// A one-handed sign's movement ending in a bare contact (`hammoveo … hamtouch`, gestural
+/// `<tgt_motion>…<handconstellation contact="touch"/>`): there is no other hand to meet, so
+/// the moving hand meets its own place again, at the contact's distance from its site (NGT
+/// DOKTER taps the chin it started close to). Read as a constellation, it brought the idle
+/// hand up to the chest and the moving hand down to it.
+fn retouched(avatar: &Avatar, previous: HandState, contact: Option<Contact>) -> HandState {
+    let (distance, word) = location::contact_distance(avatar, contact);
+    let site = previous.target - previous.approach * previous.wanted_distance;
+    let (place, part) = previous
+        .label
+        .rsplit_once("; ")
+        .unwrap_or((previous.label.as_str(), ""));
+    let label = format!("{place}, then {word}; {part}");
+    HandState {
+        target: site + previous.approach * distance,
+        wanted_distance: distance,
+        label,
+        ..previous
     }
 }
 
