@@ -184,3 +184,43 @@ fn a_target_without_orientation_keeps_the_hands_orientation() {
         );
     }
 }
+
+/// NGT BEETJE is signed in neutral space (`chest` + `right_at`, no contact). Its target marks
+/// carry the place's gap in front of the chest, not 0: a 0 reads as a touch to the
+/// performer's miss report (5 mm tolerance, `contact-missed`) and to the metrics.
+#[test]
+fn a_neutral_space_target_carries_its_distance_from_the_body() {
+    for avatar in avatars() {
+        let animation = perform(&avatar, &ngt("BEETJE"), &still());
+        let chest = avatar
+            .site("chest")
+            .expect("site")
+            .rest_position(&avatar.skeleton);
+        let grid = avatar
+            .neutral_space
+            .point(
+                signloom::avatar::BodyLocation::Chest,
+                signloom::avatar::Lateral::RightAt,
+                signloom::avatar::Distance::Neutral,
+            )
+            .expect("grid point");
+        assert!(!animation.targets.is_empty());
+        for mark in &animation.targets {
+            assert!(mark.label.contains("neutral"), "{}", mark.label);
+            assert!(
+                mark.position.distance(grid.position) < 1e-4,
+                "{}",
+                mark.label
+            );
+            let gap = grid.position.z - chest.z;
+            assert!(
+                (mark.wanted_distance - gap).abs() < 1e-4 && gap > 0.05,
+                "{}: wanted {} m, the place is {gap} m in front of the chest",
+                avatar.name,
+                mark.wanted_distance
+            );
+        }
+        let report = signloom::metrics::report(&animation, &avatar).expect("rig");
+        assert!(report.targets.iter().all(|t| t.contact.is_none()));
+    }
+}

@@ -43,7 +43,8 @@ pub struct TargetMark {
     /// it: the reference for palm and finger-direction errors.
     pub hand_rotation: Option<Quat>,
     /// Distance from the site the notation asks for (m): 0 for touch, the avatar's contact
-    /// distance for close, and so on.
+    /// distance for close, and so on; for a place in neutral space, its gap in front of the
+    /// trunk at that height (never 0, which would read as a touch).
     pub wanted_distance: f32,
     /// What the target is, for a label ("nose, touch", "neutral space, chest level").
     pub label: String,

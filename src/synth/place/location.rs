@@ -19,7 +19,8 @@
 //!   contact or arm's length, is a point of the avatar's 60-point grid: that height (chest
 //!   for neutral space), the notated left–right position (each hand's own `at` column when
 //!   none is notated for neutral space, or both hands take part), neutral / near (close) /
-//!   far (arm extended) distance. The NGT lexicon writes neutral-space signs exactly so
+//!   far (arm extended) distance. Its distance is its gap in front of the trunk at that height,
+//!   never 0 (which would read as a touch). The NGT lexicon writes neutral-space signs exactly so
 //!   (`chest` + `right_at`, no contact).
 //! * Arm sites are on the other arm; they are returned unresolved, to be found on that arm
 //!   once it is posed.
@@ -200,9 +201,10 @@ fn grid_place(
     } else {
         format!("in front of the {}", height.word())
     };
+    let gap = trunk_gap(avatar, height, point.position);
     Ok(Place {
-        anchors: vec![Anchor::Fixed(point.position, Vec3::Z)],
-        distance: 0.0,
+        anchors: vec![Anchor::Fixed(point.position - Vec3::Z * gap, Vec3::Z)],
+        distance: gap,
         grid: true,
         contact: None,
         label: format!(
@@ -212,6 +214,17 @@ fn grid_place(
             point.distance.word()
         ),
     })
+}
+
+/// How far `point` (a grid point at `height`) stands in front of the trunk's front at that
+/// height (m): the distance a neutral-space place asks for. It is what the target marks
+/// carry as `wanted_distance`; a gap of 0 there would read as a touch. Without the trunk
+/// site, measured from the body's frontal plane.
+pub fn trunk_gap(avatar: &Avatar, height: BodyLocation, point: Vec3) -> f32 {
+    let front = avatar
+        .site(&height.site_name(Lateral::Centre))
+        .map_or(0.0, |site| site.rest_position(&avatar.skeleton).z);
+    (point.z - front).max(0.0)
 }
 
 fn describe(site: BodySite, side: Option<SiteSide>, behind: bool) -> String {

@@ -531,7 +531,7 @@ fn place(
             let spot = Spot {
                 target: point + offset,
                 approach: *rotation * part.normal,
-                distance: 0.0,
+                distance: location::trunk_gap(avatar, location::NEUTRAL_HEIGHT, point + offset),
                 label: "base for the other hand, in front of the chest".to_string(),
             };
             (part, spot, false)

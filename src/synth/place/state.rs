@@ -60,7 +60,8 @@ pub struct HandState {
     /// body's forward axis in neutral space): "close" and "touch" are measured along it.
     pub approach: Vec3,
     /// Distance from the site the notation asks for (m): 0 for touch, the avatar's `close`
-    /// distance for close, and so on. `target` already includes it.
+    /// distance for close, and so on; in neutral space the grid point's gap in front of the
+    /// trunk. `target` already includes it.
     pub wanted_distance: f32,
     /// What the target is, for overlays and warnings ("nose, touch").
     pub label: String,
