@@ -154,13 +154,17 @@ fn matka_touches_the_lips_again_and_leaves_the_other_hand_at_rest() {
     }
 }
 
-/// NGT DOKTER: fingers close to the chin, a small movement in ending in touch. The target
-/// notates no orientation, so the hand keeps the one it has; read alone, the target asked for
-/// the default orientation, 88° away, and the hand turned over on its way to the chin.
+/// NGT DOKTER: fingers close to the chin, a small movement in ending in touch; VERDRIETIG:
+/// a handshape change (no location) inside a movement to the nose. Neither target notates an
+/// orientation, so the hand keeps the one it has; read alone, each target asked for the
+/// default orientation (88° and 111° away) and the hand turned over on its way there.
 #[test]
 fn a_target_without_orientation_keeps_the_hands_orientation() {
-    for avatar in avatars() {
-        let animation = perform(&avatar, &ngt("DOKTER"), &still());
+    for (avatar, gloss) in avatars()
+        .into_iter()
+        .flat_map(|a| [(a.clone(), "DOKTER"), (a, "VERDRIETIG")])
+    {
+        let animation = perform(&avatar, &ngt(gloss), &still());
         let first = animation.targets[0].hand_rotation.expect("notated");
         assert!(animation.targets.len() >= 2);
         for mark in &animation.targets[1..] {

@@ -110,6 +110,7 @@ pub(super) fn resolve(
     let a_config = carried(
         previous.map(|p| &p.dominant),
         config::dominant_config(posture, cx.left_dominant),
+        posture,
     );
     cx.partner = Some((a_side, a_config.clone()));
     let previous_a = previous.map(|p| p.dominant.clone());
@@ -127,6 +128,7 @@ pub(super) fn resolve(
     let b_own = carried(
         previous_b.as_ref(),
         other_config(posture, flags, cx.left_dominant),
+        posture,
     );
     if flags.holdover {
         b_plan = match previous_b {
@@ -189,16 +191,17 @@ pub(super) fn resolve(
 }
 
 /// The configuration a posture gives a hand that was already placed. A target posture
-/// (`tgt_motion`, a movement ending somewhere) notates only what changes; without a
-/// handshape of its own it keeps the hand's shape and each orientation it does not notate
-/// (finger direction, palm), as performed at the previous posture. Read alone, it turned
-/// the hand to the default orientation at every target (NGT DOKTER: 88° off at the chin). A
-/// posture with a handshape (a sign's start, a handshape change) is taken as written.
-fn carried(previous: Option<&HandState>, own: HandConfig) -> HandConfig {
+/// (`tgt_motion`, a movement ending somewhere) notates only what changes: a new location
+/// without a handshape, or a handshape change without a location, keeps the hand's shape
+/// and each orientation it does not notate (finger direction, palm), as performed at the
+/// previous posture. Read alone, it turned the hand to the default orientation at every
+/// target (NGT DOKTER: 88° off at the chin; VERDRIETIG's handshape change: 111°). A posture
+/// with both a handshape and a location (a sign's start) is taken as written.
+fn carried(previous: Option<&HandState>, own: HandConfig, posture: &Posture) -> HandConfig {
     let Some(previous) = previous.map(|p| &p.config) else {
         return own;
     };
-    if own.handshape.is_some() {
+    if own.handshape.is_some() && posture.location.is_some() {
         return own;
     }
     let mut config = previous.clone();
