@@ -228,3 +228,34 @@ fn a_neutral_space_target_carries_its_distance_from_the_body() {
         assert!(report.targets.iter().all(|t| t.contact.is_none()));
     }
 }
+
+/// The preview's target marks at a moment are the current sign's: NGT AUTOBUS (both hands)
+/// then HearAI matka (the right hand alone). During matka the left hand rests, and no mark
+/// of AUTOBUS is left drawn for it; once the last sign is over, no hand has a mark.
+#[test]
+fn the_preview_marks_only_the_current_signs_targets() {
+    use signloom::render::animation_overlays::current_targets;
+    let avatar = &avatars()[0];
+    let mut signs = ngt("AUTOBUS");
+    signs.push(hearai("matka"));
+    let animation = perform(avatar, &signs, &still());
+    assert!(
+        animation
+            .targets
+            .iter()
+            .any(|m| m.side == Side::Left && m.sign == 0)
+    );
+    let matka = &animation.signs[1];
+    let mut t = matka.start;
+    while t <= matka.end {
+        let marks = current_targets(&animation, t);
+        assert!(
+            marks.iter().all(|m| m.sign == 1 && m.side == Side::Right),
+            "at {t}: {:?}",
+            marks.iter().map(|m| (m.sign, m.side)).collect::<Vec<_>>()
+        );
+        assert_eq!(marks.len(), 1, "at {t}");
+        t += 0.05;
+    }
+    assert!(current_targets(&animation, matka.end + 0.1).is_empty());
+}

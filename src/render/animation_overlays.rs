@@ -122,12 +122,23 @@ impl HandTrajectories {
 }
 
 /// The target each hand is heading for at time `t`: its first target mark at or after `t`,
-/// or its last one once all are past.
+/// or its last one once all are past, among the marks of the sign being performed at `t`
+/// (all marks when the animation has no sign timings). A hand with no mark in that sign
+/// (resting, held over) and every hand once the last sign is over (relaxing to rest) show
+/// none: a mark left from another sign was drawn at a place the hand was not going to.
 pub fn current_targets(animation: &Animation, t: f32) -> Vec<&TargetMark> {
+    let sign = match animation.sign_at(t).or_else(|| animation.signs.first()) {
+        Some(sign) if t > sign.end => return Vec::new(),
+        Some(sign) => Some(sign.index),
+        None => None,
+    };
     [Side::Right, Side::Left]
         .into_iter()
         .filter_map(|side| {
-            let mut marks = animation.targets.iter().filter(|m| m.side == side);
+            let mut marks = animation
+                .targets
+                .iter()
+                .filter(|m| m.side == side && sign.is_none_or(|s| m.sign == s));
             let next = marks.clone().find(|m| m.time >= t);
             next.or_else(|| marks.next_back())
         })
