@@ -2,7 +2,7 @@
 //! neutral-space grid, with sides, "between", behind, approximate, and the distance the
 //! contact asks for.
 //!
-//! Rules (sources in `docs/synthesis.md` §6):
+//! Rules (sources in `docs/synthesis.md` §7):
 //! * A site is found by its gestural words (`avatar::site_names`). Sides are the notation's
 //!   (right = dominant) and are mirrored for a left-dominant signer and for the non-dominant
 //!   hand of a symmetric sign. A sided site (ear, earlobe, cheek) without a side is the one
@@ -10,6 +10,8 @@
 //!   its own side's `at` site (two hands cannot share one point).
 //! * `behind` takes the back of the body at that level (`head_back` for face sites).
 //! * Between two sites: the mean of their points and normals.
+//! * A `beside` site at a trunk level is met from outside, along the outward lateral
+//!   normal (it lies in the air beside the arm; the body is on its inner side).
 //! * The hand part is put on the site's outward normal at the contact's distance: touch 0,
 //!   close `distances.close`, arm's length `distances.far`, nothing notated
 //!   `distances.unspecified` (`avatar::ContactDistances`).
@@ -17,7 +19,8 @@
 //!   contact or arm's length, is a point of the avatar's 60-point grid: that height (chest
 //!   for neutral space), the notated left–right position (each hand's own `at` column when
 //!   none is notated for neutral space, or both hands take part), neutral / near (close) /
-//!   far (arm extended) distance. The NGT lexicon writes neutral-space signs exactly so
+//!   far (arm extended) distance. Its distance is its gap in front of the trunk at that height,
+//!   never 0 (which would read as a touch). The NGT lexicon writes neutral-space signs exactly so
 //!   (`chest` + `right_at`, no contact).
 //! * Arm sites are on the other arm; they are returned unresolved, to be found on that arm
 //!   once it is posed.
@@ -198,9 +201,10 @@ fn grid_place(
     } else {
         format!("in front of the {}", height.word())
     };
+    let gap = trunk_gap(avatar, height, point.position);
     Ok(Place {
-        anchors: vec![Anchor::Fixed(point.position, Vec3::Z)],
-        distance: 0.0,
+        anchors: vec![Anchor::Fixed(point.position - Vec3::Z * gap, Vec3::Z)],
+        distance: gap,
         grid: true,
         contact: None,
         label: format!(
@@ -210,6 +214,17 @@ fn grid_place(
             point.distance.word()
         ),
     })
+}
+
+/// How far `point` (a grid point at `height`) stands in front of the trunk's front at that
+/// height (m): the distance a neutral-space place asks for. It is what the target marks
+/// carry as `wanted_distance`; a gap of 0 there would read as a touch. Without the trunk
+/// site, measured from the body's frontal plane.
+pub fn trunk_gap(avatar: &Avatar, height: BodyLocation, point: Vec3) -> f32 {
+    let front = avatar
+        .site(&height.site_name(Lateral::Centre))
+        .map_or(0.0, |site| site.rest_position(&avatar.skeleton).z);
+    (point.z - front).max(0.0)
 }
 
 fn describe(site: BodySite, side: Option<SiteSide>, behind: bool) -> String {
@@ -264,9 +279,26 @@ fn anchor(
         .site(&name)
         .ok_or_else(|| format!("this avatar has no site `{name}`"))?;
     Ok(match body_location(site) {
-        Some(_) => Anchor::Fixed(found.rest_position(&avatar.skeleton), found.normal),
+        Some(location) => {
+            let normal =
+                trunk_beside_side(location, side, behind).map_or(found.normal, |s| s.lateral());
+            Anchor::Fixed(found.rest_position(&avatar.skeleton), normal)
+        }
         None => Anchor::OtherLimb(found.clone()),
     })
+}
+
+/// The side of a trunk-level `beside` site (shoulders … below the stomach, not behind). Such
+/// a site lies in the air outside the hanging upper arm, level with the trunk's front: the
+/// body is on its inner side, so the hand meets it from outside, along the outward lateral
+/// normal, with the side of the hand that faces the body. Along the trunk's front normal
+/// instead, the part "first to touch" is the one furthest back (the wrist of a hand pointing
+/// forward), and the hand ended a hand length out in front of the site (HearAI "autobus").
+fn trunk_beside_side(location: BodyLocation, side: Option<SiteSide>, behind: bool) -> Option<Side> {
+    let lateral = side.and_then(lateral_of)?;
+    (crate::avatar::NEUTRAL_HEIGHTS.contains(&location) && lateral.is_beside() && !behind)
+        .then(|| lateral.side())
+        .flatten()
 }
 
 fn single(names: Result<Vec<String>, crate::avatar::LookupError>) -> Result<String, String> {
