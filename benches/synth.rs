@@ -26,6 +26,7 @@ fn right_arm() -> ArmRig {
     let shoulder = Vec3::new(-0.1907, 1.4407, -0.0325);
     let elbow = Vec3::new(-0.1949, 1.1388, -0.0620);
     let wrist = Vec3::new(-0.1959, 0.8694, -0.0521);
+    let knuckle = Vec3::new(-0.1972, 0.7849, -0.0468);
     let body = BodyAxes::REST;
     ArmRig {
         side: Side::Right,
@@ -36,7 +37,7 @@ fn right_arm() -> ArmRig {
             forearm: elbow.distance(wrist),
         },
         rest: RestArm::from_joint_centres(shoulder, elbow, wrist, &body),
-        hand_rest: HandRestAxes::along_forearm(Side::Right, elbow, wrist),
+        hand_rest: HandRestAxes::from_joint_centres(Side::Right, elbow, wrist, knuckle),
         body,
         midline: Vec3::new(0.0, 1.45, -0.03),
         upper_arm_radius: 0.045,

@@ -18,6 +18,7 @@ fn rig(side: Side) -> ArmRig {
     let shoulder = m(Vec3::new(-0.1907, 1.4407, -0.0325));
     let elbow = m(Vec3::new(-0.1949, 1.1388, -0.0620));
     let wrist = m(Vec3::new(-0.1959, 0.8694, -0.0521));
+    let knuckle = m(Vec3::new(-0.1972, 0.7849, -0.0468));
     let body = BodyAxes::REST;
     ArmRig {
         side,
@@ -28,7 +29,7 @@ fn rig(side: Side) -> ArmRig {
             forearm: elbow.distance(wrist),
         },
         rest: RestArm::from_joint_centres(shoulder, elbow, wrist, &body),
-        hand_rest: HandRestAxes::along_forearm(side, elbow, wrist),
+        hand_rest: HandRestAxes::from_joint_centres(side, elbow, wrist, knuckle),
         body,
         midline: Vec3::new(0.0, 1.45, -0.03),
         upper_arm_radius: 0.045,
@@ -72,9 +73,7 @@ fn assert_consistent(r: &ArmRig, p: &ArmPose) {
     // The rotations, not just the positions, produce the arm.
     let upper = p.shoulder_rotation * r.rest.upper_arm_axis;
     assert!(upper.angle_between(p.elbow - p.shoulder) < 1e-3);
-    let rest_fore =
-        Quat::from_axis_angle(r.rest.hinge_axis, r.rest.elbow_flexion) * r.rest.upper_arm_axis;
-    let fore = p.forearm_rotation * rest_fore;
+    let fore = p.forearm_rotation * r.rest.forearm_axis;
     assert!(
         fore.angle_between(p.wrist - p.elbow) < 2e-3,
         "forearm rotation off by {}",
@@ -160,11 +159,14 @@ fn unreachable_targets_get_the_closest_reach_and_a_report() {
     let target = Vec3::new(-0.3, 1.4, 1.2);
     let p = reach(Side::Right, target);
     assert!(!p.reached() && p.shortfall > 0.3);
-    // The wrist is as far as it goes, straight toward the target.
+    // The wrist is as far as it goes, straight toward the target: the elbow at its
+    // extension limit, which is the avatar's rest pose (this rest arm is bent ≈ 8°, so that
+    // is ≈ 1.3 mm short of the two lengths end to end).
     let r = rig(Side::Right);
-    assert!(
-        (p.wrist.distance(p.shoulder) - (r.lengths.upper_arm + r.lengths.forearm)).abs() < 1e-3
-    );
+    let longest = r.rest.max_reach(r.lengths);
+    assert!((p.wrist.distance(p.shoulder) - longest).abs() < 1e-4);
+    assert!(p.elbow_flexion.abs() < 1e-3);
+    assert!(longest < r.lengths.total() && longest > r.lengths.total() - 2e-3);
     assert!((p.wrist - p.shoulder).angle_between(target - p.shoulder) < 1e-3);
     // Without clavicle help the shortfall is larger.
     let no_clavicle = solve_arm(
@@ -233,11 +235,10 @@ fn hand_rotation_is_split_into_twist_and_wrist_within_limits() {
             use_clavicle: true,
         },
     );
-    let d = r.hand_rest.distal;
-    let p = r.hand_rest.palmar;
+    let flexion_axis = r.hand_rest.wrist.flexion_axis;
     // Wanted: 40° pronation then 30° palmar flexion, relative to the forearm.
-    let twist = Quat::from_axis_angle(d, 40f32.to_radians());
-    let flex = Quat::from_axis_angle(d.cross(p), 30f32.to_radians());
+    let twist = r.hand_rest.twist(40f32.to_radians());
+    let flex = Quat::from_axis_angle(flexion_axis, 30f32.to_radians());
     let wanted = bare.forearm_rotation * twist * flex;
     let pose = solve_arm(
         &r,
@@ -257,7 +258,7 @@ fn hand_rotation_is_split_into_twist_and_wrist_within_limits() {
     assert!((pose.wrist_flexion.to_degrees() - 30.0).abs() < 0.1);
     assert!(pose.wrist_deviation.abs() < 1e-3 && pose.oriented());
     // Beyond the wrist's 80° flexion: clamped, and the miss is reported.
-    let too_far = bare.forearm_rotation * Quat::from_axis_angle(d.cross(p), 120f32.to_radians());
+    let too_far = bare.forearm_rotation * Quat::from_axis_angle(flexion_axis, 120f32.to_radians());
     let pose = solve_arm(
         &r,
         &env,

@@ -243,9 +243,9 @@ fn a_brushing_movement_passes_the_brushed_place_half_way() {
             avatar.name,
             closest * 1e3
         );
-        if avatar.name == "default" {
-            assert!(closest < 5e-3, "default: {:.1} mm", closest * 1e3);
-        }
+        // (The default avatar used to pass within 5 mm here too, with the wrist turned 15°
+        // past its own elliptical flexion/deviation cone; within the avatar's limits the
+        // index-up, palm-left hand at the chest is ≈ 60° off and reported.)
         let on_the_way = animation
             .targets
             .iter()

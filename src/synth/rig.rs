@@ -91,6 +91,14 @@ pub fn arm_rig(avatar: &Avatar, side: Side) -> Result<ArmRig, RigError> {
     let shoulder = centre(avatar, &format!("{p}shoulder"))?;
     let elbow = centre(avatar, &format!("{p}elbow"))?;
     let wrist = centre(avatar, &format!("{p}radiocarpal"))?;
+    // The avatar's own limits (axes oriented from its rest geometry): the synthesis
+    // measures elbow flexion, forearm twist and wrist swing about the same axes, so that
+    // what it keeps within range is within the avatar's range.
+    let limits = |name: &str| -> Result<_, RigError> {
+        Ok(avatar.skeleton.get(joint(avatar, name)?).limits)
+    };
+    let elbow_limits = limits(&format!("{p}elbow"))?;
+    let wrist_limits = limits(&format!("{p}radiocarpal"))?;
     let body = BodyAxes::REST;
     let sc_left = centre(avatar, "l_sternoclavicular")?;
     let sc_right = centre(avatar, "r_sternoclavicular")?;
@@ -103,8 +111,8 @@ pub fn arm_rig(avatar: &Avatar, side: Side) -> Result<ArmRig, RigError> {
             upper_arm: shoulder.distance(elbow),
             forearm: elbow.distance(wrist),
         },
-        rest: RestArm::from_joint_centres(shoulder, elbow, wrist, &body),
-        hand_rest: HandRestAxes::along_forearm(side, elbow, wrist),
+        rest: RestArm::with_hinge(shoulder, elbow, wrist, elbow_limits.flexion_axis),
+        hand_rest: HandRestAxes::new(side, elbow, wrist, elbow_limits, wrist_limits),
         body,
         midline: (sc_left + sc_right) * 0.5,
         upper_arm_radius: capsule_radius(avatar, &format!("{p}upperarm"))

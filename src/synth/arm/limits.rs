@@ -8,14 +8,10 @@ use super::two_bone::BodyAxes;
 use crate::metrics::JointRange;
 use crate::synth::Side;
 
-/// Elbow flexion 0–150° (AAOS).
+/// Elbow flexion 0–150° (AAOS), from the avatar's rest pose (as its elbow limits measure
+/// it). Forearm pronation/supination and the wrist's ranges are taken from the avatar's own
+/// joint limits (`HandRestAxes`), which hold the same AAOS figures.
 pub const ELBOW_FLEXION: JointRange = JointRange::degrees(0.0, 150.0);
-/// Forearm pronation (+) / supination (−), 80° each way (AAOS).
-pub const FOREARM_PRONATION: JointRange = JointRange::degrees(-80.0, 80.0);
-/// Wrist palmar flexion (+) 80° / extension (−) 70° (AAOS).
-pub const WRIST_FLEXION: JointRange = JointRange::degrees(-70.0, 80.0);
-/// Wrist radial (+) 20° / ulnar (−) 30° deviation (AAOS).
-pub const WRIST_DEVIATION: JointRange = JointRange::degrees(-30.0, 20.0);
 /// Humeral internal (+) / external (−) rotation, as [`ShoulderAngles::rotation`] measures it.
 /// AAOS gives 70° internal / 90° external, measured clinically at 90° abduction. The twist
 /// measured here is relative to the shortest-arc swing out of the hanging pose, which adds

@@ -19,5 +19,7 @@ pub use girdle::{ClavicleHelp, clavicle_help};
 pub use limits::ShoulderAngles;
 pub use solve::{ArmEnvironment, ArmPose, ArmRequest, ArmRig, solve_arm};
 pub use swivel::{SwivelChoice, choose_swivel, preferred_swivel};
-pub use two_bone::{ArmLengths, BodyAxes, ElbowCircle, RestArm, TwoBoneSolution, solve_two_bone};
+pub use two_bone::{
+    ArmLengths, BodyAxes, ElbowCircle, RestArm, TwoBoneSolution, solve_on_circle, solve_two_bone,
+};
 pub use wrist::{HandRestAxes, WristSplit, split_hand_rotation};

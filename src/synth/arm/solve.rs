@@ -128,7 +128,14 @@ pub fn solve_arm(rig: &ArmRig, environment: &ArmEnvironment, request: &ArmReques
     } else {
         (Quat::IDENTITY, rig.shoulder)
     };
-    let circle = ElbowCircle::new(shoulder, rig.lengths, request.wrist, rig.side, &rig.body);
+    let circle = ElbowCircle::new(
+        shoulder,
+        rig.lengths,
+        &rig.rest,
+        request.wrist,
+        rig.side,
+        &rig.body,
+    );
     let arm_length = rig.lengths.upper_arm + rig.lengths.forearm;
     let preferred = request.swivel.unwrap_or_else(|| {
         preferred_swivel(
@@ -146,6 +153,7 @@ pub fn solve_arm(rig: &ArmRig, environment: &ArmEnvironment, request: &ArmReques
         upper_arm_radius: rig.upper_arm_radius,
         forearm_radius: rig.forearm_radius,
         clearance: environment.clearance,
+        forearm: rig.rest.forearm_axis * rig.lengths.forearm,
     };
     let choice = choose_swivel(
         &circle,
@@ -158,7 +166,7 @@ pub fn solve_arm(rig: &ArmRig, environment: &ArmEnvironment, request: &ArmReques
     );
     let arm = solve_on_circle(&circle, shoulder, &rig.rest, choice.swivel);
     let wanted = request.hand_rotation.unwrap_or(arm.forearm_rotation);
-    let split = split_hand_rotation(rig.side, arm.forearm_rotation, wanted, &rig.hand_rest);
+    let split = split_hand_rotation(arm.forearm_rotation, wanted, &rig.hand_rest);
     ArmPose {
         clavicle_rotation,
         shoulder,

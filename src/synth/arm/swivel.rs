@@ -38,7 +38,7 @@ const REFINE_ROUNDS: usize = 6;
 pub struct SwivelConstraints {
     /// Torso proxy (capsule); the elbow and the forearm's proximal half keep clear of it.
     pub torso: Option<Capsule>,
-    /// Head proxy; the elbow and the whole forearm keep clear of it.
+    /// Head proxy; the whole forearm keeps clear of it (the hand may touch the face).
     pub head: Option<Capsule>,
     /// Upper-arm radius at the elbow (m).
     pub upper_arm_radius: f32,
@@ -46,6 +46,9 @@ pub struct SwivelConstraints {
     pub forearm_radius: f32,
     /// Minimum gap wanted between the arm's surface and torso/head (m).
     pub clearance: f32,
+    /// Elbow → wrist in the rest pose (m): with the solved forearm rotation it gives the
+    /// wrist, which is not the circle's far end when that is a point of the hand.
+    pub forearm: Vec3,
 }
 
 /// The swivel angle chosen and why.
@@ -92,20 +95,20 @@ fn violation(
     body: &BodyAxes,
     limits: &SwivelConstraints,
 ) -> f32 {
-    let elbow = circle.elbow(psi);
+    let solution = solve_on_circle(circle, shoulder, rest, psi);
+    let elbow = solution.elbow;
+    let wrist = elbow + solution.forearm_rotation * limits.forearm;
     let mut v = 0.0;
-    let fore_mid = elbow.lerp(circle.wrist, 0.5);
+    let fore_mid = elbow.lerp(wrist, 0.5);
     if let Some(torso) = &limits.torso {
         v += (limits.upper_arm_radius + limits.clearance - torso.point_distance(elbow)).max(0.0);
         v += (limits.forearm_radius + limits.clearance - torso.segment_distance(elbow, fore_mid))
             .max(0.0);
     }
     if let Some(head) = &limits.head {
-        v += (limits.forearm_radius + limits.clearance
-            - head.segment_distance(elbow, circle.wrist))
-        .max(0.0);
+        v += (limits.forearm_radius + limits.clearance - head.segment_distance(elbow, wrist))
+            .max(0.0);
     }
-    let solution = solve_on_circle(circle, shoulder, rest, psi);
     let angles = ShoulderAngles::from_rotation(
         solution.shoulder_rotation,
         rest.upper_arm_axis,

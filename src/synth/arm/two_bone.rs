@@ -5,6 +5,8 @@
 //! ψ = 0 is the lowest point (elbow below the shoulder–wrist line), +ψ swings the elbow
 //! outward, away from the torso, on either side.
 
+use std::f32::consts::PI;
+
 use glam::{Mat3, Quat, Vec3};
 
 use super::limits::ELBOW_FLEXION;
@@ -62,28 +64,29 @@ pub struct ArmLengths {
 }
 
 impl ArmLengths {
-    /// Shortest shoulder–wrist distance: the elbow at its flexion limit.
-    pub fn min_reach(&self) -> f32 {
-        let (a, b) = (self.upper_arm, self.forearm);
-        let inner = std::f32::consts::PI - ELBOW_FLEXION.max;
-        (a * a + b * b - 2.0 * a * b * inner.cos()).max(0.0).sqrt()
-    }
-
-    /// Longest shoulder–wrist distance the solver uses (just short of straight).
-    pub fn max_reach(&self) -> f32 {
-        self.upper_arm + self.forearm - STRAIGHT_ARM_MARGIN
+    /// Upper arm plus forearm.
+    pub fn total(&self) -> f32 {
+        self.upper_arm + self.forearm
     }
 }
 
 /// The rest pose of an arm, from which joint rotations are measured.
+///
+/// The elbow flexes about `hinge_axis`, the avatar's own elbow flexion axis (its joint
+/// limits measure flexion about it and allow no other swing). It is perpendicular to the
+/// forearm but, on a rest arm that is not perfectly planar, not quite to the upper arm; the
+/// solve below is exact for any hinge. Taking the hinge from the bend of a nearly straight
+/// rest arm instead (upper × forearm) tilts it by degrees for a millimetre of carrying angle
+/// and the avatar then reads 7–10° of forbidden elbow abduction in every bent posture.
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub struct RestArm {
     /// Unit direction shoulder → elbow at rest.
     pub upper_arm_axis: Vec3,
-    /// Unit elbow hinge axis at rest: flexing about it by +φ bends the forearm forward.
+    /// Unit direction elbow → wrist at rest (the forearm's twist axis).
+    pub forearm_axis: Vec3,
+    /// Unit elbow hinge axis at rest: rotating the forearm about it by +θ flexes the elbow
+    /// by θ from its rest flexion (the flexion the avatar's limits measure).
     pub hinge_axis: Vec3,
-    /// Elbow flexion already present at rest (radians).
-    pub elbow_flexion: f32,
 }
 
 impl RestArm {
@@ -91,27 +94,93 @@ impl RestArm {
     /// forward, i.e. about −X (the same axis on both sides).
     pub const HANGING: RestArm = RestArm {
         upper_arm_axis: Vec3::NEG_Y,
+        forearm_axis: Vec3::NEG_Y,
         hinge_axis: Vec3::NEG_X,
-        elbow_flexion: 0.0,
     };
 
-    /// The rest arm of a skeleton given by its rest joint centres. A nearly straight rest
-    /// elbow takes its hinge from the body: perpendicular to the upper arm, about −left.
-    pub fn from_joint_centres(shoulder: Vec3, elbow: Vec3, wrist: Vec3, body: &BodyAxes) -> Self {
-        let upper = (elbow - shoulder).normalize_or(-body.up);
+    /// The rest arm of a skeleton given by its rest joint centres and the elbow's flexion
+    /// axis (`crate::avatar::JointLimits::flexion_axis` of the elbow joint).
+    pub fn with_hinge(shoulder: Vec3, elbow: Vec3, wrist: Vec3, hinge: Vec3) -> Self {
+        let upper = (elbow - shoulder).normalize_or(Vec3::NEG_Y);
         let fore = (wrist - elbow).normalize_or(upper);
-        let bent = upper.cross(fore);
-        let hinge = if bent.length() > 1e-3 {
-            bent.normalize()
-        } else {
-            (-body.left - upper * upper.dot(-body.left)).normalize_or(-body.left)
-        };
-        let flexion = bent.length().atan2(upper.dot(fore));
         RestArm {
             upper_arm_axis: upper,
-            hinge_axis: hinge,
-            elbow_flexion: flexion,
+            forearm_axis: fore,
+            hinge_axis: (hinge - fore * hinge.dot(fore)).normalize_or(Vec3::NEG_X),
         }
+    }
+
+    /// The rest arm of a skeleton given by its rest joint centres, with the hinge the avatar
+    /// gives its elbow: perpendicular to the forearm and to the body's forward axis, so
+    /// that flexion swings the forearm forward (`JointLimits::orient`).
+    pub fn from_joint_centres(shoulder: Vec3, elbow: Vec3, wrist: Vec3, body: &BodyAxes) -> Self {
+        let fore = (wrist - elbow).normalize_or(-body.up);
+        let forward = (body.forward - fore * body.forward.dot(fore)).normalize_or(body.forward);
+        Self::with_hinge(shoulder, elbow, wrist, fore.cross(forward))
+    }
+
+    /// The forearm's rest direction turned by elbow flexion `theta` (radians from rest).
+    pub fn forearm_at(&self, theta: f32) -> Vec3 {
+        Quat::from_axis_angle(self.hinge_axis, theta) * self.forearm_axis
+    }
+
+    /// Shoulder–wrist distance with the elbow flexed `theta` from rest.
+    pub fn reach_at(&self, lengths: ArmLengths, theta: f32) -> f32 {
+        (self.upper_arm_axis * lengths.upper_arm + self.forearm_at(theta) * lengths.forearm)
+            .length()
+    }
+
+    /// Shortest shoulder–wrist distance: the elbow at its flexion limit.
+    pub fn min_reach(&self, lengths: ArmLengths) -> f32 {
+        self.reach_at(lengths, ELBOW_FLEXION.max)
+    }
+
+    /// Longest shoulder–wrist distance the solver uses: the elbow at its extension limit,
+    /// kept just short of straight.
+    pub fn max_reach(&self, lengths: ArmLengths) -> f32 {
+        self.reach_at(lengths, ELBOW_FLEXION.min)
+            .min(lengths.total() - STRAIGHT_ARM_MARGIN)
+    }
+
+    /// The elbow flexion (from rest, within [`ELBOW_FLEXION`]) that puts the wrist `d` from
+    /// the shoulder: the root nearest `hint` when there are two, else the flexion that
+    /// comes closest.
+    pub fn flexion_for(&self, lengths: ArmLengths, d: f32, hint: f32) -> f32 {
+        let (l1, l2) = (lengths.upper_arm, lengths.forearm);
+        let (u0, h, f) = (self.upper_arm_axis, self.hinge_axis, self.forearm_axis);
+        // u0 · R(θ)f = c0 + a cos θ + b sin θ (Rodrigues), and
+        // d² = l1² + l2² + 2 l1 l2 (u0 · R(θ)f).
+        let c0 = u0.dot(h) * h.dot(f);
+        let a = u0.dot(f) - c0;
+        let b = u0.dot(h.cross(f));
+        let k = (d * d - l1 * l1 - l2 * l2) / (2.0 * l1 * l2).max(1e-9) - c0;
+        let r = a.hypot(b).max(1e-9);
+        let phase = b.atan2(a);
+        let (lo, hi) = (ELBOW_FLEXION.min, ELBOW_FLEXION.max);
+        let near_range = |t: f32| {
+            let turns = ((lo + hi) * 0.5 - t) / std::f32::consts::TAU;
+            t + turns.round() * std::f32::consts::TAU
+        };
+        let mut candidates = vec![lo, hi, near_range(phase), near_range(phase + PI)];
+        if (k / r).abs() <= 1.0 {
+            let spread = (k / r).acos();
+            candidates.push(near_range(phase + spread));
+            candidates.push(near_range(phase - spread));
+        }
+        candidates
+            .into_iter()
+            .filter(|t| (lo..=hi).contains(t))
+            .map(|t| ((self.reach_at(lengths, t) - d).abs(), (t - hint).abs(), t))
+            .min_by(|x, y| {
+                // Exact roots first (within 0.01 mm), then the one nearest the hint.
+                let (exact_x, exact_y) = (x.0 < 1e-5, y.0 < 1e-5);
+                exact_y.cmp(&exact_x).then(if exact_x && exact_y {
+                    x.1.total_cmp(&y.1)
+                } else {
+                    x.0.total_cmp(&y.0)
+                })
+            })
+            .map_or(lo, |(_, _, t)| t)
     }
 }
 
@@ -130,7 +199,7 @@ pub struct ElbowCircle {
     pub v: Vec3,
     /// The wrist position actually reached (the target brought within reach).
     pub wrist: Vec3,
-    /// Elbow flexion (0 = straight).
+    /// Elbow flexion from the rest pose about the rest hinge (radians).
     pub elbow_flexion: f32,
     /// Distance from the target to the reached wrist (0 when reachable).
     pub shortfall: f32,
@@ -153,6 +222,7 @@ impl ElbowCircle {
     pub fn new(
         shoulder: Vec3,
         lengths: ArmLengths,
+        rest: &RestArm,
         target: Vec3,
         side: Side,
         body: &BodyAxes,
@@ -165,10 +235,10 @@ impl ElbowCircle {
         } else {
             body.forward
         };
-        let d = raw.clamp(lengths.min_reach(), lengths.max_reach());
+        let (near, far) = (rest.min_reach(lengths), rest.max_reach(lengths));
+        let d = raw.clamp(near.min(far), far);
         let wrist = shoulder + axis * d;
-        let cos_inner = ((l1 * l1 + l2 * l2 - d * d) / (2.0 * l1 * l2)).clamp(-1.0, 1.0);
-        let elbow_flexion = std::f32::consts::PI - cos_inner.acos();
+        let elbow_flexion = rest.flexion_for(lengths, d, 0.0);
         let cos_alpha = ((l1 * l1 + d * d - l2 * l2) / (2.0 * l1 * d)).clamp(-1.0, 1.0);
         let centre = shoulder + axis * (l1 * cos_alpha);
         let radius = l1 * (1.0 - cos_alpha * cos_alpha).max(0.0).sqrt();
@@ -200,11 +270,11 @@ pub struct TwoBoneSolution {
     pub elbow: Vec3,
     /// Wrist centre reached.
     pub wrist: Vec3,
-    /// Elbow flexion, 0 = straight (radians).
+    /// Elbow flexion from the rest pose (radians).
     pub elbow_flexion: f32,
     /// Shoulder rotation (world axes, relative to the rest arm).
     pub shoulder_rotation: Quat,
-    /// Elbow hinge rotation in the upper arm's rest frame (relative to the rest flexion).
+    /// Elbow hinge rotation in the upper arm's rest frame (relative to the rest pose).
     pub elbow_rotation: Quat,
     /// World rotation of the forearm (shoulder · elbow), before any forearm twist.
     pub forearm_rotation: Quat,
@@ -214,7 +284,10 @@ pub struct TwoBoneSolution {
     pub shortfall: f32,
 }
 
-/// Solve the arm for swivel angle `psi` on a precomputed elbow circle.
+/// Solve the arm for swivel angle `psi` on a precomputed elbow circle: the elbow flexes
+/// about the rest hinge by the circle's flexion, and the shoulder rotation takes the rest
+/// upper arm onto the elbow and the flexed rest forearm onto the wrist (exact, since the
+/// flexion was chosen for this shoulder–wrist distance).
 pub fn solve_on_circle(
     circle: &ElbowCircle,
     shoulder: Vec3,
@@ -222,18 +295,21 @@ pub fn solve_on_circle(
     psi: f32,
 ) -> TwoBoneSolution {
     let elbow = circle.elbow(psi);
-    let w = circle.offset_direction(psi);
-    let upper = (elbow - shoulder).normalize_or(circle.axis);
-    // Hinge ⟂ the arm plane, oriented so that rotating the upper arm about it bends toward
-    // the wrist; equals normalise(x × f) when bent and stays defined when straight.
-    let hinge = w.cross(circle.axis).normalize_or(rest.hinge_axis);
-    let hinge = (hinge - upper * hinge.dot(upper)).normalize_or(hinge);
-    let rest_x = rest.upper_arm_axis;
-    let rest_h = (rest.hinge_axis - rest_x * rest.hinge_axis.dot(rest_x)).normalize();
-    let from = Mat3::from_cols(rest_x, rest_h, rest_x.cross(rest_h));
-    let to = Mat3::from_cols(upper, hinge, upper.cross(hinge));
-    let shoulder_rotation = Quat::from_mat3(&(to * from.transpose())).normalize();
-    let elbow_rotation = Quat::from_axis_angle(rest_h, circle.elbow_flexion - rest.elbow_flexion);
+    // Normal of the arm plane when the arm is (nearly) straight: the elbow's offset from
+    // the shoulder–wrist line says which way it bends.
+    let normal = circle
+        .offset_direction(psi)
+        .cross(circle.axis)
+        .normalize_or(rest.hinge_axis);
+    let elbow_rotation = Quat::from_axis_angle(rest.hinge_axis, circle.elbow_flexion);
+    let shoulder_rotation = frame_rotation(
+        (
+            rest.upper_arm_axis,
+            elbow_rotation * rest.forearm_axis,
+            rest.hinge_axis,
+        ),
+        (elbow - shoulder, circle.wrist - elbow, normal),
+    );
     TwoBoneSolution {
         elbow,
         wrist: circle.wrist,
@@ -241,9 +317,24 @@ pub fn solve_on_circle(
         shoulder_rotation,
         elbow_rotation,
         forearm_rotation: (shoulder_rotation * elbow_rotation).normalize(),
-        hinge,
+        hinge: shoulder_rotation * rest.hinge_axis,
         shortfall: circle.shortfall,
     }
+}
+
+/// The rotation taking the first bone `a0` onto the direction of `a1` and the plane of
+/// (`a0`, `b0`) onto that of (`a1`, `b1`), keeping the side of each plane its `normal`
+/// (used when the two bones are in line) points to.
+pub fn frame_rotation(from: (Vec3, Vec3, Vec3), to: (Vec3, Vec3, Vec3)) -> Quat {
+    let frame = |(a, b, normal): (Vec3, Vec3, Vec3)| {
+        let x = a.normalize_or(Vec3::NEG_Y);
+        let y = (b - x * b.dot(x))
+            .try_normalize()
+            .filter(|_| x.cross(b).length() > 1e-5 * b.length())
+            .unwrap_or_else(|| normal.cross(x).normalize_or(x.any_orthonormal_vector()));
+        Mat3::from_cols(x, y, x.cross(y))
+    };
+    Quat::from_mat3(&(frame(to) * frame(from).transpose())).normalize()
 }
 
 /// Solve one arm: shoulder centre, segment lengths, wrist target, swivel angle `psi`.
@@ -256,6 +347,6 @@ pub fn solve_two_bone(
     body: &BodyAxes,
     rest: &RestArm,
 ) -> TwoBoneSolution {
-    let circle = ElbowCircle::new(shoulder, lengths, target, side, body);
+    let circle = ElbowCircle::new(shoulder, lengths, rest, target, side, body);
     solve_on_circle(&circle, shoulder, rest, psi)
 }

@@ -1,40 +1,74 @@
 //! Hand orientation from a wanted hand rotation (§3.1 step 6): the twist about the forearm
-//! axis is pronation/supination (done by the forearm), the rest is the wrist's swing split
-//! into palmar flexion and radial deviation; each is clamped to its range and what could not
-//! be reached is reported.
+//! axis is pronation/supination (done by the forearm, i.e. at the elbow joint in H-Anim),
+//! the rest is the wrist's swing split into palmar flexion and radial deviation. Both are
+//! measured exactly as the avatar's joint limits measure them (the elbow's twist axis, the
+//! radiocarpal joint's axes and elliptical swing cone), clamped to those limits, and what
+//! could not be reached is reported.
 
 use glam::{Quat, Vec3};
 
-use super::limits::{FOREARM_PRONATION, WRIST_DEVIATION, WRIST_FLEXION};
+use crate::avatar::{AxisRange, JointLimits};
 use crate::synth::Side;
 
-/// The hand's rest axes (world), for measuring flexion and deviation. `distal` is also the
-/// axis the forearm twists about, so it must be the rest forearm's axis
-/// ([`HandRestAxes::along_forearm`]).
+/// The forearm's and the wrist's rest axes and limits (world, rest pose).
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub struct HandRestAxes {
-    /// Wrist → fingers at rest (the forearm axis; H-Anim: −Y).
+    /// Elbow → wrist at rest: the axis the forearm twists about (H-Anim: −Y).
     pub distal: Vec3,
-    /// Out of the palm at rest (H-Anim: toward the thigh, i.e. medial).
+    /// Out of the palm at rest (H-Anim: toward the thigh, i.e. medial), ⟂ `distal`.
     pub palmar: Vec3,
+    /// The elbow joint's limits: its twist axis (signed so + is pronation) and range.
+    pub forearm: JointLimits,
+    /// The radiocarpal joint's limits: no twist, an elliptical flexion/deviation cone.
+    pub wrist: JointLimits,
 }
 
 impl HandRestAxes {
-    /// The rest hand of an arm whose rest elbow and wrist centres are given: distal along the
-    /// rest forearm (the forearm twists about its own axis, so the twist axis must be the
-    /// forearm's, or the twist would swing the wrist), palm toward the midline.
-    pub fn along_forearm(side: Side, elbow: Vec3, wrist: Vec3) -> Self {
+    /// The axes of an avatar's arm from its elbow and radiocarpal joint limits (which the
+    /// avatar oriented from its rest geometry) and the rest elbow and wrist centres.
+    pub fn new(
+        side: Side,
+        elbow: Vec3,
+        wrist: Vec3,
+        forearm: JointLimits,
+        wrist_limits: JointLimits,
+    ) -> Self {
         let distal = (wrist - elbow).normalize_or(Vec3::NEG_Y);
         let medial = Vec3::X * -side.sign();
         HandRestAxes {
             distal,
             palmar: (medial - distal * medial.dot(distal)).normalize_or(medial),
+            forearm,
+            wrist: wrist_limits,
         }
     }
 
-    /// Toward the thumb at rest (H-Anim: +Z, forward).
-    pub fn radial(&self, side: Side) -> Vec3 {
-        self.palmar.cross(self.distal) * side.sign()
+    /// The axes of an arm given by its rest elbow, wrist and middle-knuckle centres, with
+    /// the anatomical limits oriented the way an avatar orients them.
+    pub fn from_joint_centres(side: Side, elbow: Vec3, wrist: Vec3, knuckle: Vec3) -> Self {
+        let oriented = |joint: &str, bone: Vec3| {
+            let name = format!("{}{joint}", side.prefix());
+            let mut limits = JointLimits::for_joint(&name);
+            limits.orient(&name, bone.normalize_or(Vec3::NEG_Y));
+            limits
+        };
+        Self::new(
+            side,
+            elbow,
+            wrist,
+            oriented("elbow", wrist - elbow),
+            oriented("radiocarpal", knuckle - wrist),
+        )
+    }
+
+    /// The pronation (+) / supination (−) range.
+    pub fn pronation_range(&self) -> AxisRange {
+        self.forearm.twist
+    }
+
+    /// The forearm twist (elbow-local) for a pronation angle.
+    pub fn twist(&self, pronation: f32) -> Quat {
+        Quat::from_axis_angle(self.forearm.twist_axis, pronation)
     }
 }
 
@@ -58,39 +92,31 @@ pub struct WristSplit {
 }
 
 /// Split `wanted_hand` (world rotation of the hand from rest) given the forearm's world
-/// rotation `forearm` (from rest, without twist) into twist and wrist swing within limits.
-pub fn split_hand_rotation(
-    side: Side,
-    forearm: Quat,
-    wanted_hand: Quat,
-    rest: &HandRestAxes,
-) -> WristSplit {
-    let d = rest.distal.normalize();
-    let p = (rest.palmar - d * rest.palmar.dot(d)).normalize();
-    let r = rest.radial(side);
+/// rotation `forearm` (from rest, without twist) into forearm twist and wrist swing within
+/// the avatar's limits.
+///
+/// The twist is the one that leaves the wrist no twist about its own axis (the hand's
+/// wrist → middle-knuckle direction, a few degrees off the forearm's): the radiocarpal
+/// joint has no axial rotation, so a twist measured about the forearm alone would leave
+/// one there.
+pub fn split_hand_rotation(forearm: Quat, wanted_hand: Quat, rest: &HandRestAxes) -> WristSplit {
+    let e = rest.forearm.twist_axis;
+    let w = rest.wrist.twist_axis;
     let local = (forearm.conjugate() * wanted_hand).normalize();
-    // Twist about d: project the quaternion's vector part on d.
-    let along = Vec3::new(local.x, local.y, local.z).dot(d);
-    let twist_angle = wrap_angle(2.0 * along.atan2(local.w));
-    // +twist about the downward forearm axis pronates the left hand (palm −X → −Z); the
-    // right hand is the mirror image.
-    let pronation = FOREARM_PRONATION.clamp(twist_angle * side.sign());
-    let twist_rotation = Quat::from_axis_angle(d, pronation * side.sign());
-    let swing = twist_rotation.conjugate() * local;
-    // The short way round: q and −q are the same rotation, but the scaled axis of a
-    // quaternion with w < 0 is the long way (angle > π), which would put the flexion and
-    // deviation on the wrong side (and make mirrored hands differ).
-    let swing = if swing.w < 0.0 { -swing } else { swing };
-    let vector = swing.to_scaled_axis();
-    let swing_vector = vector - d * vector.dot(d);
-    let flexion = WRIST_FLEXION.clamp(swing_vector.dot(d.cross(p)));
-    let deviation = WRIST_DEVIATION.clamp(swing_vector.dot(d.cross(r)));
-    let wrist_rotation = Quat::from_scaled_axis(d.cross(p) * flexion + d.cross(r) * deviation);
+    let v = Vec3::new(local.x, local.y, local.z);
+    // T(−τ)·local has no component along w: tan(τ/2) = v·w / (q_w e·w + (e × v)·w).
+    let half = v.dot(w).atan2(local.w * e.dot(w) + e.cross(v).dot(w));
+    let twist = wrap_angle(2.0 * half);
+    let range = rest.pronation_range();
+    let pronation = twist.clamp(range.min, range.max);
+    let twist_rotation = rest.twist(pronation);
+    let wrist_rotation = rest.wrist.clamp(twist_rotation.conjugate() * local);
+    let components = rest.wrist.components(wrist_rotation);
     let achieved = (forearm * twist_rotation * wrist_rotation).normalize();
     WristSplit {
         pronation,
-        flexion,
-        deviation,
+        flexion: components.flexion,
+        deviation: components.abduction,
         twist_rotation,
         wrist_rotation,
         achieved,
@@ -113,15 +139,48 @@ fn wrap_angle(a: f32) -> f32 {
 mod tests {
     use super::*;
 
+    fn rest(side: Side) -> HandRestAxes {
+        let m = |v: Vec3| Vec3::new(v.x * -side.sign(), v.y, v.z);
+        // H-Anim default right arm: the hand a few degrees off the forearm's axis.
+        HandRestAxes::from_joint_centres(
+            side,
+            m(Vec3::new(-0.1949, 1.1388, -0.0620)),
+            m(Vec3::new(-0.1959, 0.8694, -0.0521)),
+            m(Vec3::new(-0.1972, 0.7849, -0.0468)),
+        )
+    }
+
     #[test]
     fn a_rotation_and_its_negated_quaternion_split_alike() {
-        let rest = HandRestAxes::along_forearm(Side::Right, Vec3::new(0.0, 0.3, 0.0), Vec3::ZERO);
-        // Wrist flexed 60° and pronated 30°: inside every limit.
-        let wanted = Quat::from_axis_angle(Vec3::NEG_Y, -30f32.to_radians())
-            * Quat::from_axis_angle(Vec3::Z, 60f32.to_radians());
+        let rest = rest(Side::Right);
+        let wanted = rest.twist(30f32.to_radians())
+            * Quat::from_axis_angle(rest.wrist.flexion_axis, 60f32.to_radians());
         for q in [wanted, -wanted] {
-            let split = split_hand_rotation(Side::Right, Quat::IDENTITY, q, &rest);
+            let split = split_hand_rotation(Quat::IDENTITY, q, &rest);
             assert!(split.error < 1e-3, "{}", split.error.to_degrees());
+            assert!((split.pronation.to_degrees() - 30.0).abs() < 0.5);
+            assert!((split.flexion.to_degrees() - 60.0).abs() < 0.5);
+        }
+    }
+
+    #[test]
+    fn the_split_stays_within_the_avatars_limits_on_both_sides() {
+        // Pronation 50°, extension 60°, radial deviation 15°: inside each range, but past
+        // the wrist's elliptical cone (60/70, 15/20 → 1.14 > 1).
+        for side in [Side::Left, Side::Right] {
+            let rest = rest(side);
+            let swing = rest.wrist.flexion_axis * -60f32.to_radians()
+                + rest.wrist.abduction_axis * 15f32.to_radians();
+            let wanted = rest.twist(50f32.to_radians()) * Quat::from_scaled_axis(swing);
+            let split = split_hand_rotation(Quat::IDENTITY, wanted, &rest);
+            assert!(rest.forearm.excess(split.twist_rotation) < 1e-4);
+            assert!(rest.wrist.excess(split.wrist_rotation) < 1e-4);
+            assert!(
+                split.error > 1f32.to_radians(),
+                "the cone's corner is out of reach"
+            );
+            assert!(split.error < 10f32.to_radians());
+            assert!((split.pronation.to_degrees() - 50.0).abs() < 0.5);
         }
     }
 }

@@ -40,9 +40,21 @@ const REACH_MARGIN: f32 = 1e-4;
 const ORIENTATION_MARGIN: f32 = 5.0_f32.to_radians();
 /// Placement is exact once the hand point is this close to its target (m): 0.01 mm.
 const PLACEMENT_TOLERANCE: f32 = 1e-5;
-/// Fractions of the least-swing swivel change tried, smallest first: the elbow moves no
-/// further from the seed's natural angle than the wrist needs.
-const SWIVEL_FRACTIONS: [f32; 3] = [1.0 / 3.0, 2.0 / 3.0, 1.0];
+/// The elbow's swivel is searched this far either way from the rules' angle (radians,
+/// 120°): beyond it the elbow would be above the shoulder–wrist line on the far side.
+const SWIVEL_SPAN: f32 = 90.0_f32.to_radians();
+/// Step of the coarse swivel search (radians, 10°): the wrist's reachable rotations change
+/// smoothly with the swivel, and the refinement below narrows the best sample to ≈ 0.3°.
+const SWIVEL_STEP: f32 = 10.0_f32.to_radians();
+/// Halvings of the step around the best coarse sample.
+const SWIVEL_REFINE_ROUNDS: usize = 5;
+/// Orientation error (radians) a radian of swivel away from the rules' angle is worth:
+/// 0.1, i.e. the elbow moves 10° from its natural place only to turn the hand 1° closer;
+/// among near-equal wrists it keeps the natural elbow.
+const SWIVEL_COST: f32 = 0.1;
+/// Cost of an arm that runs into the body where the rules' arm did not: more than any
+/// orientation error.
+const COLLISION_COST: f32 = 10.0;
 
 /// One placement: which point of the hand, where, turned how, and the elbow's offset from
 /// the seed's swivel angle.
@@ -74,7 +86,14 @@ fn preferred(rig: &ArmRig, wrist: Vec3) -> f32 {
         rig.side,
         &rig.body,
     );
-    let circle = ElbowCircle::new(help.shoulder, rig.lengths, wrist, rig.side, &rig.body);
+    let circle = ElbowCircle::new(
+        help.shoulder,
+        rig.lengths,
+        &rig.rest,
+        wrist,
+        rig.side,
+        &rig.body,
+    );
     preferred_swivel(
         help.shoulder,
         circle.wrist,
@@ -105,39 +124,52 @@ pub fn wrist_friendly_offset(
     if natural.orientation_error <= ORIENTATION_TOLERANCE {
         return 0.0;
     }
-    let axis = (natural.wrist - natural.shoulder).normalize_or_zero();
-    let perpendicular = |v: Vec3| v - axis * v.dot(axis);
-    let forearm = perpendicular((natural.wrist - natural.elbow).normalize_or_zero());
-    let hand_axis = perpendicular(hand_rotation * rig.hand_rest.distal);
-    if forearm.length() < 1e-3 || hand_axis.length() < 1e-3 {
-        return 0.0;
-    }
-    // Turning the arm about the shoulder–wrist axis by δ turns the forearm by δ about it;
-    // +ψ turns about +axis on the left arm and −axis on the right.
-    let delta = axis
-        .dot(forearm.cross(hand_axis))
-        .atan2(forearm.dot(hand_axis))
-        * rig.side.sign();
     let rules = preferred(rig, wrist);
-    let mut best = (natural.orientation_error, natural.swivel - rules);
-    for fraction in SWIVEL_FRACTIONS {
-        let arm = solve_arm(
+    let solve = |offset: f32| {
+        solve_arm(
             rig,
             environment,
             &ArmRequest {
-                swivel: Some(natural.swivel + fraction * delta),
+                swivel: Some(rules + offset),
                 ..request
             },
-        );
-        if arm.constraints_violated && !natural.constraints_violated {
-            continue;
+        )
+    };
+    // The swivel's cost: the orientation missed, plus a little for every degree the elbow
+    // moves from the rules' angle, plus a prohibitive cost for a collision the rules'
+    // elbow did not have.
+    let cost = |arm: &ArmPose| {
+        let collision = arm.constraints_violated && !natural.constraints_violated;
+        arm.orientation_error
+            + SWIVEL_COST * (arm.swivel - rules).abs()
+            + if collision { COLLISION_COST } else { 0.0 }
+    };
+    let coarse = (SWIVEL_SPAN / SWIVEL_STEP).round() as i32;
+    let mut samples = vec![(cost(&natural), natural.swivel - rules)];
+    for k in -coarse..=coarse {
+        let arm = solve(k as f32 * SWIVEL_STEP);
+        samples.push((cost(&arm), arm.swivel - rules));
+    }
+    // Of the samples within a margin of the cheapest, the elbow nearest the rules' angle:
+    // near-equal minima far apart would otherwise be chosen by rounding, and mirrored or
+    // neighbouring targets could take different ones.
+    let cheapest = samples.iter().map(|s| s.0).fold(f32::INFINITY, f32::min);
+    let mut best = samples
+        .into_iter()
+        .filter(|s| s.0 <= cheapest + ORIENTATION_MARGIN)
+        .min_by(|a, b| a.1.abs().total_cmp(&b.1.abs()))
+        .unwrap_or((cheapest, 0.0));
+    // Refine around the best sample by halving steps.
+    let mut step = SWIVEL_STEP * 0.5;
+    for _ in 0..SWIVEL_REFINE_ROUNDS {
+        for offset in [best.1 - step, best.1 + step] {
+            let arm = solve(offset);
+            let c = cost(&arm);
+            if c < best.0 {
+                best = (c, arm.swivel - rules);
+            }
         }
-        if arm.orientation_error < best.0 {
-            best = (arm.orientation_error, arm.swivel - rules);
-        }
-        if arm.orientation_error <= ORIENTATION_TOLERANCE {
-            break;
-        }
+        step *= 0.5;
     }
     best.1
 }
@@ -181,8 +213,7 @@ pub fn place_hand_point_from(
     } = *request;
     let miss = |arm: &ArmPose| (arm.wrist + arm.hand_rotation * hand_point).distance(target);
     let untwisted = |arm: &ArmPose| {
-        let twist = Quat::from_axis_angle(rig.hand_rest.distal, arm.pronation * rig.side.sign());
-        (arm.forearm_rotation * twist.conjugate()).normalize()
+        (arm.forearm_rotation * rig.hand_rest.twist(arm.pronation).conjugate()).normalize()
     };
     let place = |held: Quat, hint: f32| reach_point(rig, environment, held, request, hint);
     // Along a path, the previous frame's wrist angles usually still place the point: tried
@@ -234,7 +265,7 @@ pub fn place_hand_point_from(
     // the wrist straight, and the hand in line with the forearm. The one that places the
     // point and turns the hand closest to the wanted rotation is refined.
     let reached = untwisted(&first).conjugate() * first.hand_rotation;
-    let twist_only = Quat::from_axis_angle(rig.hand_rest.distal, first.pronation * rig.side.sign());
+    let twist_only = rig.hand_rest.twist(first.pronation);
     let mut best = first;
     for held in [reached, twist_only, Quat::IDENTITY] {
         let arm = place(held, first.elbow_flexion);
@@ -244,8 +275,7 @@ pub fn place_hand_point_from(
     }
     for _ in 0..HELD_ROTATION_ROUNDS {
         let forearm = untwisted(&best);
-        let reachable =
-            split_hand_rotation(rig.side, forearm, hand_rotation, &rig.hand_rest).achieved;
+        let reachable = split_hand_rotation(forearm, hand_rotation, &rig.hand_rest).achieved;
         let arm = place(forearm.conjugate() * reachable, best.elbow_flexion);
         if !better(&arm, &best) {
             break;
