@@ -215,14 +215,23 @@ pub fn place_hand_point_from(
     let untwisted = |arm: &ArmPose| {
         (arm.forearm_rotation * rig.hand_rest.twist(arm.pronation).conjugate()).normalize()
     };
-    let place = |held: Quat, hint: f32| reach_point(rig, environment, held, request, hint);
+    let place = |held: Quat, near: &ArmPose| {
+        reach_point(
+            rig,
+            environment,
+            held,
+            request,
+            near.elbow_flexion,
+            near.elbow,
+        )
+    };
     // Along a path, the previous frame's wrist angles usually still place the point: tried
     // first when the wrist could not reach the wanted rotation there (one solve), after the
     // plain solve otherwise.
     let held_from = |previous: &ArmPose| {
         place(
             untwisted(previous).conjugate() * previous.hand_rotation,
-            previous.elbow_flexion,
+            previous,
         )
     };
     let previous_held = warm.filter(|arm| arm.orientation_error > ORIENTATION_TOLERANCE);
@@ -268,7 +277,7 @@ pub fn place_hand_point_from(
     let twist_only = rig.hand_rest.twist(first.pronation);
     let mut best = first;
     for held in [reached, twist_only, Quat::IDENTITY] {
-        let arm = place(held, first.elbow_flexion);
+        let arm = place(held, &first);
         if better(&arm, &best) {
             best = arm;
         }
@@ -276,7 +285,7 @@ pub fn place_hand_point_from(
     for _ in 0..HELD_ROTATION_ROUNDS {
         let forearm = untwisted(&best);
         let reachable = split_hand_rotation(forearm, hand_rotation, &rig.hand_rest).achieved;
-        let arm = place(forearm.conjugate() * reachable, best.elbow_flexion);
+        let arm = place(forearm.conjugate() * reachable, &best);
         if !better(&arm, &best) {
             break;
         }

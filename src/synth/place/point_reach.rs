@@ -9,7 +9,7 @@
 //! wrist's limits: re-aiming the wrist with the rotation it reached does not converge there,
 //! because the reachable rotation changes with the forearm, which moves with the wrist.
 
-use glam::Quat;
+use glam::{Quat, Vec3};
 
 use super::hand_point::PointRequest;
 
@@ -21,15 +21,16 @@ use crate::synth::arm::{
 
 /// Solve `rig` so that `request.hand_point` (wrist-relative, hand rest frame) is at
 /// `request.target` with the hand held at `held` relative to the untwisted forearm
-/// (`hand = forearm · held`), the elbow at the seed's swivel plus `request.swivel_offset`;
-/// `flexion_hint` picks between two elbow flexions that give the same distance (the nearer
-/// one). The reported orientation error is against `request.hand_rotation`.
+/// (`hand = forearm · held`), the elbow as near `elbow_hint` as it can be (else at the
+/// seed's swivel plus `request.swivel_offset`); `flexion_hint` picks between two elbow
+/// flexions that give the same distance (the nearer one). The reported orientation error is against `request.hand_rotation`.
 pub fn reach_point(
     rig: &ArmRig,
     environment: &ArmEnvironment,
     held: Quat,
     request: &PointRequest,
     flexion_hint: f32,
+    elbow_hint: Vec3,
 ) -> ArmPose {
     let (hand_point, target, wanted) = (request.hand_point, request.target, request.hand_rotation);
     let help = clavicle_help(
@@ -75,14 +76,25 @@ pub fn reach_point(
         shortfall: 0.0,
         ..frame
     };
-    let preferred = preferred_swivel(
-        shoulder,
-        circle.wrist,
-        rig.midline,
-        l1 + rig.lengths.forearm,
-        rig.side,
-        &rig.body,
-    ) + request.swivel_offset;
+    // The elbow as near the hinted one as this circle allows: the hint is the elbow of a
+    // plain solve for (about) the same wrist, so switching between a plain and a held
+    // placement from one frame to the next does not move the elbow. Measuring ψ on this
+    // circle (about the shoulder–point axis) by the rules instead would put the same ψ in
+    // another place than on the wrist's circle.
+    let toward = elbow_hint - circle.centre;
+    let (along_u, along_v) = (toward.dot(circle.u), toward.dot(circle.v));
+    let preferred = if along_u.hypot(along_v) > 1e-6 {
+        along_v.atan2(along_u)
+    } else {
+        preferred_swivel(
+            shoulder,
+            circle.wrist,
+            rig.midline,
+            l1 + rig.lengths.forearm,
+            rig.side,
+            &rig.body,
+        ) + request.swivel_offset
+    };
     let constraints = SwivelConstraints {
         torso: environment.torso,
         head: environment.head,
