@@ -7,7 +7,7 @@
 
 use glam::{Quat, Vec3};
 
-use crate::avatar::{AxisRange, JointLimits};
+use crate::avatar::{AxisRange, JointLimits, swing_twist};
 use crate::synth::Side;
 
 /// The forearm's and the wrist's rest axes and limits (world, rest pose).
@@ -72,6 +72,11 @@ impl HandRestAxes {
     }
 }
 
+/// Rounds of "re-aim the forearm twist at what the clamped wrist leaves, re-clamp the wrist"
+/// when the wrist is at its limit: each round can only bring the hand closer, and the gain is
+/// below 0.1° after a few.
+const SPLIT_ROUNDS: usize = 4;
+
 /// A hand rotation split over forearm and wrist.
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub struct WristSplit {
@@ -108,9 +113,23 @@ pub fn split_hand_rotation(forearm: Quat, wanted_hand: Quat, rest: &HandRestAxes
     let half = v.dot(w).atan2(local.w * e.dot(w) + e.cross(v).dot(w));
     let twist = wrap_angle(2.0 * half);
     let range = rest.pronation_range();
-    let pronation = twist.clamp(range.min, range.max);
+    let mut pronation = twist.clamp(range.min, range.max);
+    let mut wrist_rotation = rest.wrist.clamp(rest.twist(pronation).conjugate() * local);
+    // When the wrist had to be clamped, the forearm can make up part of the difference:
+    // alternately the twist nearest what the clamped wrist leaves (the swing–twist twist of
+    // local · wrist⁻¹ is the closest rotation about e) and the wrist for that twist.
+    for _ in 0..SPLIT_ROUNDS {
+        let leftover = local * wrist_rotation.conjugate();
+        let (_, better) = swing_twist(leftover, e);
+        let better = better.clamp(range.min, range.max);
+        let wrist = rest.wrist.clamp(rest.twist(better).conjugate() * local);
+        let error = |p: f32, w: Quat| (rest.twist(p) * w).angle_between(local);
+        if error(better, wrist) + 1e-6 >= error(pronation, wrist_rotation) {
+            break;
+        }
+        (pronation, wrist_rotation) = (better, wrist);
+    }
     let twist_rotation = rest.twist(pronation);
-    let wrist_rotation = rest.wrist.clamp(twist_rotation.conjugate() * local);
     let components = rest.wrist.components(wrist_rotation);
     let achieved = (forearm * twist_rotation * wrist_rotation).normalize();
     WristSplit {

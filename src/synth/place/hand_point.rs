@@ -6,16 +6,19 @@
 //!    leave the wrist unable to turn the hand as notated (a fingers-up hand in front of the
 //!    chest needs the elbow out and low). [`wrist_friendly_offset`] finds, once per posture,
 //!    how far to turn the elbow about the shoulder–wrist axis from the rules' angle: the
-//!    forearm sweeps a cone as the elbow swivels, and the closed-form angle that brings it
-//!    nearest the hand's own axis (least wrist swing) is tried in thirds, keeping the first
-//!    that reaches the rotation (or the closest). The offset is kept with the hand, so along
-//!    a movement the elbow follows the rules' continuous angle plus a constant.
+//!    swivel is sampled ±90° in 10° steps and refined, each sample costing its orientation
+//!    miss plus a little per degree from the rules' angle, and the sample nearest the rules
+//!    within 5° of the cheapest is kept. (A closed-form "least wrist swing" angle missed
+//!    the best elbow: pronation and the wrist's elliptical cone, not the swing alone, decide
+//!    what is reachable.) The offset is kept with the hand, so along a movement the elbow
+//!    follows the rules' continuous angle plus a constant.
 //! 2. The wrist target: hand point minus the turned hand offset; one IK solve reaches it
 //!    exactly when the rotation is reachable (the usual case).
 //! 3. Otherwise the wrist's angles are held and the point, now riding on the forearm, is
-//!    placed in closed form ([`reach_point`]); asking instead each round for the rotation the
-//!    previous round reached does not converge (the reachable rotation changes with the
-//!    forearm, which moves with the wrist).
+//!    placed in closed form ([`reach_point`]), the elbow as near the plain solve's as it can
+//!    be (so switching between the two from one frame to the next does not move it); asking
+//!    instead each round for the rotation the previous round reached does not converge (the
+//!    reachable rotation changes with the forearm, which moves with the wrist).
 
 use glam::{Quat, Vec3};
 
