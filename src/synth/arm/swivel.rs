@@ -36,7 +36,8 @@ const REFINE_ROUNDS: usize = 6;
 /// What the swivel search has to keep the arm clear of.
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub struct SwivelConstraints {
-    /// Torso proxy (capsule); the elbow and the forearm's proximal half keep clear of it.
+    /// Torso proxy (capsule); the upper arm's distal half, the elbow and the forearm's
+    /// proximal half keep clear of it.
     pub torso: Option<Capsule>,
     /// Head proxy; the whole forearm keeps clear of it (the hand may touch the face).
     pub head: Option<Capsule>,
@@ -101,7 +102,12 @@ fn violation(
     let mut v = 0.0;
     let fore_mid = elbow.lerp(wrist, 0.5);
     if let Some(torso) = &limits.torso {
-        v += (limits.upper_arm_radius + limits.clearance - torso.point_distance(elbow)).max(0.0);
+        // The upper arm's distal half (its proximal end is at the shoulder, on the torso's
+        // edge by construction) and the elbow.
+        let upper_mid = shoulder.lerp(elbow, 0.5);
+        v += (limits.upper_arm_radius + limits.clearance
+            - torso.segment_distance(upper_mid, elbow))
+        .max(0.0);
         v += (limits.forearm_radius + limits.clearance - torso.segment_distance(elbow, fore_mid))
             .max(0.0);
     }
