@@ -249,3 +249,77 @@ fn bad_values_are_refused() {
     broken.fingers[0].tip = broken.fingers[0].dip;
     assert!(solve_handshape(&HandshapeSpec::base(BaseForm::Fist), &broken).is_err());
 }
+
+/// Every base form with every thumb position, bending and spread the tables know stays
+/// inside the avatar's own joint limits (`JointLimits::excess`, the measure the metrics
+/// report), on both built-in avatars and both hands: the tables and the avatar read the
+/// angles about the same axes, and no row asks for more than the anatomy allows.
+#[test]
+fn every_combination_stays_within_the_avatars_joint_limits() {
+    use signloom::avatar::AvatarLibrary;
+    use signloom::synth::handshape::DIGIT_JOINTS;
+    use signloom::synth::rig::hand_geometry;
+    // 1°: a table rounded to whole degrees; the metrics warn from 2°.
+    let tolerance = 1f32.to_radians();
+    let library = AvatarLibrary::standard();
+    let thumbs = [
+        None,
+        Some(OUT),
+        Some(ACROSS),
+        Some(OPPOSED),
+        Some(HALF_OUT),
+        Some(ALONGSIDE),
+    ];
+    let bends = [
+        None,
+        Some("bent"),
+        Some("round"),
+        Some("hooked"),
+        Some("dblbent"),
+        Some("halfbent"),
+    ];
+    let mut worst = (0.0f32, String::new());
+    for name in ["default", "compact"] {
+        let avatar = library.load(Some(name)).expect("built-in avatar").1.avatar;
+        for side in [Side::Left, Side::Right] {
+            let g = hand_geometry(&avatar, side).unwrap();
+            for base in BASE_FORMS
+                .into_iter()
+                .filter(|b| *b != BaseForm::Nondominant)
+            {
+                for thumb in thumbs {
+                    for bend_name in bends {
+                        for splay in [None, Some(1.0)] {
+                            let mut s = HandshapeSpec::base(base);
+                            s.thumb = thumb;
+                            s.bend = bend_name.map(bend);
+                            s.splay = splay;
+                            let p = pose(s, &g);
+                            for (joint, q) in DIGIT_JOINTS.iter().zip(p.joint_rotations(side)) {
+                                let id = avatar
+                                    .skeleton
+                                    .joint(&format!("{}{joint}", side.prefix()))
+                                    .unwrap();
+                                let excess = avatar.skeleton.get(id).limits.excess(q);
+                                if excess > worst.0 {
+                                    worst = (
+                                        excess,
+                                        format!(
+                                            "{name} {side:?} {base:?} {thumb:?} {bend_name:?} {splay:?} {joint}"
+                                        ),
+                                    );
+                                }
+                            }
+                        }
+                    }
+                }
+            }
+        }
+    }
+    assert!(
+        worst.0 <= tolerance,
+        "{:.1}° past the limits: {}",
+        worst.0.to_degrees(),
+        worst.1
+    );
+}

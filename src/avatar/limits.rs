@@ -148,9 +148,14 @@ impl JointLimits {
             "elbow" => JointLimits::new(d(-80.0, 80.0), d(0.0, 150.0), none),
             // AAOS: flexion 80 / extension 70, radial 20 / ulnar 30 deviation.
             "radiocarpal" => JointLimits::new(none, d(-70.0, 80.0), d(-30.0, 20.0)),
-            // Thumb CMC (AAOS): flexion 15 / extension 20, abduction 70; opposition turns
-            // the first metacarpal axially (≈ 45°, recollection).
-            "carpometacarpal_1" => JointLimits::new(d(-15.0, 45.0), d(-20.0, 15.0), d(0.0, 70.0)),
+            // Thumb CMC: palmar abduction 70 (AAOS); opposition turns the first metacarpal
+            // axially (≈ 45°, recollection). Flexion/extension is the sweep in the palm's
+            // plane, and the rest pose is not its zero: the H-Anim rest spreads the thumb
+            // metacarpal 72° from the index's (`hanim2-default`), past the full radial
+            // abduction of 60° (Eaton), where AAOS measures from the thumb alongside the
+            // index. Measured from the rest, extension is therefore 0 and flexion the whole
+            // arc, Eaton's radial abduction 60 + AAOS flexion 15 = 75.
+            "carpometacarpal_1" => JointLimits::new(d(-15.0, 45.0), d(0.0, 75.0), d(0.0, 70.0)),
             // Thumb MCP (AAOS 0–50, Eaton hyperextension 10).
             "metacarpophalangeal_1" => {
                 JointLimits::new(finger_twist, d(-10.0, 50.0), AxisRange::symmetric(5.0))
@@ -214,8 +219,18 @@ impl JointLimits {
         } else {
             (palm_normal, Vec3::Z, Vec3::Z, palm_normal)
         };
-        let flex_dir = (flex_target - bone * bone.dot(flex_target)).normalize_or(Vec3::Z);
-        self.flexion_axis = bone.cross(flex_dir).normalize_or(Vec3::X);
+        let (bone, flexion_axis) = match digit_hinge_axis(base, palm_normal) {
+            // A digit's hinge: its flexion axis is the hand's, and the twist axis is the
+            // bone's part across that hinge (see `digit_hinge_axis`).
+            Some(hinge) if side != 0.0 => {
+                ((bone - hinge * bone.dot(hinge)).normalize_or(bone), hinge)
+            }
+            _ => {
+                let flex_dir = (flex_target - bone * bone.dot(flex_target)).normalize_or(Vec3::Z);
+                (bone, bone.cross(flex_dir).normalize_or(Vec3::X))
+            }
+        };
+        self.flexion_axis = flexion_axis;
         let abduction_dir = self.flexion_axis * self.flexion_axis.dot(abduction_hint).signum();
         self.abduction_axis = bone.cross(abduction_dir).normalize_or(Vec3::Z);
         let twist_sign = bone.cross(twist_ref).dot(twist_towards).signum();
@@ -283,6 +298,35 @@ impl JointLimits {
         let r = (c.flexion / flex_limit).hypot(c.abduction / abd_limit);
         Some(if r <= 1.0 { 1.0 } else { 1.0 / r })
     }
+}
+
+/// The flexion axis of a finger joint (MCP, PIP, DIP of digits 2–5) or of the thumb's MCP
+/// and IP, in the rest frame: the axis that takes the digit's nominal direction (distal for
+/// the fingers, radial — forward, `+Z` on both sides — for the thumb, which the rest pose
+/// spreads out to the side) towards the palm. Anatomically these are hinges across the
+/// digit (Kapandji; the AAOS goniometer is aligned on the digit's dorsum). The line between
+/// two rest joint centres is not exactly across the hinge (the H-Anim finger centres tilt
+/// 2–3° palmar and radial, the thumb's point 18° distal of radial); taking the twist axis
+/// along that line would read a pure 100° PIP flexion as 6° of twist and 5° of abduction
+/// (and a 75° thumb IP flexion as 25° of twist), so the twist axis is the bone's part across
+/// the hinge instead. `None` for every other joint (the thumb's CMC is a saddle, not a hinge).
+fn digit_hinge_axis(base: &str, palm_normal: Vec3) -> Option<Vec3> {
+    let finger = |prefix: &str| {
+        base.strip_prefix(prefix)
+            .is_some_and(|digit| matches!(digit, "2" | "3" | "4" | "5"))
+    };
+    let thumb = base == "metacarpophalangeal_1" || base == "carpal_interphalangeal_1";
+    let nominal = if thumb {
+        Vec3::Z
+    } else if finger("metacarpophalangeal_")
+        || finger("carpal_proximal_interphalangeal_")
+        || finger("carpal_distal_interphalangeal_")
+    {
+        Vec3::NEG_Y
+    } else {
+        return None;
+    };
+    Some(nominal.cross(palm_normal).normalize())
 }
 
 /// Splits `rotation` into swing · twist, with the twist about `axis`; returns the swing and

@@ -7,9 +7,10 @@ use super::geometry::{HandGeometry, finger_positions, thumb_positions};
 use super::spec::{HandshapeError, HandshapeSpec};
 use super::tables::{
     BUNCHED_SPREAD_DEG, CEE_CURL_DEG, CEE_GAP, CLOSED_CMC_DEG, CLOSED_FINGER_DEG, FULL_FLEXION_DEG,
-    PINCH_CURL_DEG, SPREAD_DEG, THUMB_ACROSS, THUMB_FULL_BEND_DEG, THUMB_OPPOSED, THUMB_RANGE_DEG,
-    default_splay, default_thumb, opposing_fingers, selected_fingers, thumb_angles_deg,
+    PINCH_CURL_DEG, SPREAD_DEG, THUMB_ACROSS, THUMB_FULL_BEND_DEG, THUMB_OPPOSED, default_splay,
+    default_thumb, opposing_fingers, selected_fingers, thumb_angles_deg, thumb_range,
 };
+use crate::avatar::JointLimits;
 use crate::phonology::{BendCode, CeeOpening, Handshape};
 use crate::synth::Side;
 use crate::synth::side::MirrorFromRight;
@@ -43,6 +44,8 @@ const THUMB_ACROSS_CLEARANCE: f32 = 0.019;
 /// Direction from the finger tip to the thumb tip across a cee's opening, in the right-hand
 /// frame: proximal (toward the wrist) and a little palmar and radial, as in the cee glyph.
 const CEE_OPENING_DIRECTION: Vec3 = Vec3::new(0.3, 0.9, 0.3);
+/// Halvings that bring a CMC beyond its limits back inside: 2⁻¹² of the way, < 0.02°.
+const CMC_BISECTIONS: usize = 12;
 
 /// All joints straight (code 000).
 const STRAIGHT: BendCode = BendCode::from_units([0, 0, 0]);
@@ -101,11 +104,15 @@ impl ThumbAngles {
 
 impl FingerAngles {
     /// Local joint rotations `[cmc, mcp, pip, dip]`, right-hand frame: flexion about +Z
-    /// (takes −Y distal toward +X palmar), spread about −X (toward +Z radial).
+    /// (takes −Y distal toward +X palmar), spread about −X (toward +Z radial). The MCP is a
+    /// condyloid joint without active axial rotation, so flexion and spread make one swing
+    /// (a rotation about an axis across the finger): applied one after the other they
+    /// would turn a flexed, spread finger about its own axis (10° for the little finger of
+    /// `pinchall`), which the avatar's limits refuse.
     fn local_rotations(&self) -> [Quat; 4] {
         [
             Quat::from_rotation_z(self.cmc),
-            Quat::from_rotation_x(-self.spread) * Quat::from_rotation_z(self.mcp),
+            Quat::from_scaled_axis(Vec3::Z * self.mcp - Vec3::X * self.spread),
             Quat::from_rotation_z(self.pip),
             Quat::from_rotation_z(self.dip),
         ]
@@ -147,6 +154,45 @@ impl HandPose {
         }
         tips
     }
+}
+
+/// The thumb within the avatar's anatomical ranges: each angle within [`thumb_range`], and
+/// the CMC's rotation inside the avatar's own CMC limits oriented on this hand's thumb
+/// (`JointLimits::excess`: the elliptical cone of sweep and palmar abduction, and the axial
+/// turn the two make together). A CMC outside is brought back along the way from rest,
+/// both angles scaled alike (the rest is inside the limits).
+fn clamp_thumb(thumb: ThumbAngles, geometry: &HandGeometry) -> ThumbAngles {
+    let range = thumb_range();
+    let v = thumb.to_array();
+    let mut thumb = ThumbAngles::from_array(std::array::from_fn(|k| {
+        v[k].clamp(range[k][0], range[k][1])
+    }));
+    let name = "r_carpometacarpal_1";
+    let mut limits = JointLimits::for_joint(name);
+    let bone = (geometry.thumb.mcp - geometry.thumb.cmc).normalize_or(Vec3::Z);
+    limits.orient(name, bone);
+    let cmc = |k: f32| {
+        let scaled = ThumbAngles {
+            abduction: thumb.abduction * k,
+            sweep: thumb.sweep * k,
+            ..thumb
+        };
+        scaled.local_rotations()[0]
+    };
+    if limits.excess(cmc(1.0)) > 0.0 {
+        let (mut inside, mut outside) = (0.0, 1.0);
+        for _ in 0..CMC_BISECTIONS {
+            let k = 0.5 * (inside + outside);
+            if limits.excess(cmc(k)) > 0.0 {
+                outside = k;
+            } else {
+                inside = k;
+            }
+        }
+        thumb.abduction *= inside;
+        thumb.sweep *= inside;
+    }
+    thumb
 }
 
 fn deg(v: f32) -> f32 {
@@ -193,6 +239,9 @@ pub fn solve_handshape(
         thumb.mcp += extra[1];
         thumb.ip += extra[2];
     }
+    // A table row plus a notated thumb bend can pass the thumb's range (`bend1` on an
+    // across thumb); the joints stop there.
+    let mut thumb = clamp_thumb(thumb, geometry);
     let mut contact_residual = None;
     if opposing.is_none() && thumb_code == THUMB_ACROSS && spec.digit_bends[0].is_none() {
         let target = thumb_across_target(geometry, &fingers, &selected);
@@ -250,11 +299,37 @@ pub fn solve_handshape(
         }
         contact_residual = Some(residual);
     }
+    for finger in &mut fingers {
+        finger.spread = coupled_spread(finger.spread, finger.mcp);
+    }
     Ok(HandPose {
         thumb,
         fingers,
         contact_residual,
     })
+}
+
+/// MCP abduction shrinks as the MCP flexes (§3.4 hand couplings; the collateral ligaments
+/// tighten in flexion): the spread is kept inside the avatar's elliptical MCP cone
+/// (`JointLimits::for_joint`), so a bent finger of a spread hand is spread less, and not at
+/// all at full flexion.
+fn coupled_spread(spread: f32, mcp: f32) -> f32 {
+    let limits = JointLimits::for_joint("r_metacarpophalangeal_2");
+    let flexion = if mcp >= 0.0 {
+        limits.flexion.max
+    } else {
+        -limits.flexion.min
+    };
+    let abduction = if spread >= 0.0 {
+        limits.abduction.max
+    } else {
+        -limits.abduction.min
+    };
+    if flexion <= 0.0 || abduction <= 0.0 {
+        return spread;
+    }
+    let room = (1.0 - (mcp / flexion).powi(2)).max(0.0).sqrt() * abduction;
+    spread.clamp(-room, room)
 }
 
 /// Where the tip of a thumb laid across the hand rests: in front of the middle phalanges of
@@ -327,10 +402,10 @@ impl ContactProblem<'_> {
         thumb_positions(&self.geometry.thumb, &thumb.local_rotations())[2] - self.target(x[4])
     }
 
-    fn clamp(x: &mut [f32; 5]) {
-        for k in 0..4 {
-            x[k] = x[k].clamp(deg(THUMB_RANGE_DEG[k][0]), deg(THUMB_RANGE_DEG[k][1]));
-        }
+    fn clamp(&self, x: &mut [f32; 5]) {
+        let thumb = ThumbAngles::from_array([x[0], x[1], x[2], x[3]]);
+        let thumb = clamp_thumb(thumb, self.geometry).to_array();
+        x[..4].copy_from_slice(&thumb);
         x[4] = x[4].clamp(CURL_SCALE_RANGE[0], CURL_SCALE_RANGE[1]);
     }
 
@@ -371,7 +446,7 @@ impl ContactProblem<'_> {
             for k in 0..5 {
                 x[k] += step[k] + PREFERENCE_GAIN * (pull[k] - jac[k].dot(yp));
             }
-            Self::clamp(&mut x);
+            self.clamp(&mut x);
             let next = self.residual(&x);
             // A target outside the thumb's range (the thumb across a small fist) is met as
             // closely as the joints allow; once a step gains almost nothing, that is it.

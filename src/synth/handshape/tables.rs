@@ -2,6 +2,7 @@
 //! out). Ranges are the §3.4 anatomical limits; shape rows are my settings, each chosen to
 //! look like the HamNoSys glyph and checked against the geometry by the tests.
 
+use crate::avatar::JointLimits;
 use crate::phonology::{Handshape, ThumbCode};
 
 /// Full flexion per bending-code step 4, MCP / PIP / DIP: AAOS 90 / 100 / 90, with the DIP
@@ -27,8 +28,9 @@ pub const PINCH_CURL_DEG: [f32; 3] = [45.0, 45.0, 30.0];
 /// Finger curl of a cee (× a solved scale): rounder and more open than a pinch.
 pub const CEE_CURL_DEG: [f32; 3] = [30.0, 40.0, 25.0];
 
-/// Spread of the bunched fingers of `pinchall` / `ceeall` (toward the middle finger).
-pub const BUNCHED_SPREAD_DEG: [f32; 4] = [-4.0, 0.0, 10.0, 22.0];
+/// Spread of the bunched fingers of `pinchall` / `ceeall` (toward the middle finger); the
+/// little finger's 18° stays inside the avatar's 20° MCP abduction.
+pub const BUNCHED_SPREAD_DEG: [f32; 4] = [-4.0, 0.0, 10.0, 18.0];
 
 /// Gap between thumb tip and finger tip of a cee (m): normal 45 mm, tight 25 mm, slack 70
 /// mm; my estimates of the glyph's proportions for a hand of 0.19 m.
@@ -39,18 +41,25 @@ pub const CEE_GAP: [f32; 3] = [0.025, 0.045, 0.070];
 /// (4,0) out to the side, (0,4) across the palm, (4,4) opposed. Codes in between are
 /// bilinear. The rest pose of the H-Anim hand is "out". A thumb exactly "across" is then
 /// solved onto the fingers or palm (see `solve`), starting from its table row.
+/// "Out" is the rest itself: the H-Anim rest already spreads the thumb to the end of its
+/// sweep (`avatar::limits`, thumb CMC). "Across" reaches the palm with palmar abduction and
+/// MCP/IP flexion as well as sweep, since the sweep stops at 75°.
 pub const THUMB_CORNERS_DEG: [[f32; 4]; 4] = [
     [5.0, 40.0, 0.0, 0.0],    // (0,0) alongside
-    [10.0, -10.0, 0.0, 0.0],  // (4,0) out
-    [30.0, 95.0, 25.0, 15.0], // (0,4) across
+    [10.0, 0.0, 0.0, 0.0],    // (4,0) out
+    [25.0, 70.0, 45.0, 35.0], // (0,4) across
     [70.0, 50.0, 15.0, 10.0], // (4,4) opposed
 ];
 
-/// Thumb range `[min, max]` per thumb angle: CMC palmar abduction ≤ 70–80° (AAOS / Eaton),
-/// sweep across the palm (CMC flexion + adduction, my bound), MCP 0–55° with 10°
-/// hyperextension, IP 0–80° with 15° hyperextension (Eaton).
-pub const THUMB_RANGE_DEG: [[f32; 2]; 4] =
-    [[-10.0, 80.0], [-20.0, 120.0], [-10.0, 55.0], [-15.0, 80.0]];
+/// Thumb range `[min, max]` (radians) per thumb angle `[palmar abduction, sweep, MCP, IP]`:
+/// the avatar's own anatomical limits (`JointLimits::for_joint`: CMC abduction and
+/// flexion, MCP and IP flexion), so that no table row or solved thumb leaves them.
+pub fn thumb_range() -> [[f32; 2]; 4] {
+    let cmc = JointLimits::for_joint("r_carpometacarpal_1");
+    let mcp = JointLimits::for_joint("r_metacarpophalangeal_1");
+    let ip = JointLimits::for_joint("r_carpal_interphalangeal_1");
+    [cmc.abduction, cmc.flexion, mcp.flexion, ip.flexion].map(|r| [r.min, r.max])
+}
 
 /// Extra thumb flexion at bending code 4 for `bend1`, applied to sweep / MCP / IP.
 pub const THUMB_FULL_BEND_DEG: [f32; 3] = [40.0, 55.0, 80.0];
