@@ -3,7 +3,7 @@
 //! The pipeline inside, one job per file: [`plan`] turns each sign's motion tree into one
 //! [`track::Track`] per hand — strokes ([`path`] shapes, [`course`] time courses,
 //! [`local_motion`] wrist and finger movements) sized by [`sizes`] and timed by [`timing`];
-//! [`resolve`] places a track in space (goals from the [`goal::PostureSource`] become wrist
+//! [`resolve`] places a track in space (transitions bowed around the body by [`detour`]) (goals from the [`goal::PostureSource`] become wrist
 //! targets through the hand's [`hand_point`] kinematics); [`score`] lays the signs out on
 //! both hands' [`timeline`]s, blending each into the next, from rest to rest; the
 //! [`performer`] drives the [`channels`] (damped controllers following the references read
@@ -14,6 +14,7 @@ pub mod ambient;
 pub mod channels;
 pub mod continuity;
 pub mod course;
+pub mod detour;
 pub mod feedforward;
 pub mod goal;
 pub mod hand_point;

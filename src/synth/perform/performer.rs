@@ -8,6 +8,7 @@ use glam::{Quat, Vec3};
 use super::ambient::Ambient;
 use super::channels::{ChannelDynamics, HandChannels};
 use super::continuity::ArmContinuity;
+use super::detour::KeepOut;
 use super::feedforward::fed_reference;
 use super::goal::PostureSource;
 use super::hand_point::HandChain;
@@ -153,6 +154,11 @@ impl Performer {
             chains: [&self.hands[0].chain, &self.hands[1].chain],
             rest: [self.hands[0].rest, self.hands[1].rest],
             sizes: self.sizes,
+            keep_out: [&self.hands[0], &self.hands[1]].map(|hand| {
+                self.environment.torso.map(|torso| {
+                    KeepOut::new(&torso, hand.rig.forearm_radius, self.environment.clearance)
+                })
+            }),
         };
         build_score(&context, source, signs, options)
     }

@@ -5,6 +5,7 @@
 use glam::{Quat, Vec3};
 
 use super::course::Course;
+use super::detour::{KeepOut, bulge};
 use super::goal::{HandGoal, HandPart, PinnedPart, PlaceGoal};
 use super::hand_point::HandChain;
 use super::reference::HandRef;
@@ -59,6 +60,8 @@ enum NodeKind {
         rotation_change: Quat,
         shape_end: ShapeVector,
         mark: Option<Box<LocalMark>>,
+        /// The bow around the body of the wrist's way to `correction` (`super::detour`).
+        detour: Vec3,
     },
     /// The inner node bent by `bulge · sin²(πu)` so it passes the brushed place half-way.
     Brush {
@@ -66,8 +69,11 @@ enum NodeKind {
         bulge: Vec3,
         mark: Box<LocalMark>,
     },
-    /// A straight glide between two references (returns between repetitions).
-    Glide,
+    /// A straight glide between two references (returns between repetitions, transitions),
+    /// bowed by `detour · bulge(s)` around the body (`super::detour`).
+    Glide {
+        detour: Vec3,
+    },
     /// The inner node played backwards.
     Reversed(Box<Node>),
     /// The inner node with its displacements scaled and its time stretched.
@@ -84,9 +90,18 @@ pub struct Resolver<'a> {
     pub chain: &'a HandChain,
     /// The hand.
     pub side: Side,
+    /// Where this hand's wrist keeps out of on its way between postures, when the avatar
+    /// has a torso.
+    pub keep_out: Option<KeepOut>,
 }
 
 impl Resolver<'_> {
+    /// The bow of a straight wrist move from `from` to `to` around the body.
+    fn detour(&self, from: Vec3, to: Vec3) -> Vec3 {
+        self.keep_out
+            .map_or(Vec3::ZERO, |keep_out| keep_out.detour(from, to))
+    }
+
     /// Resolve `track` from the reference `start`.
     pub fn resolve(&self, track: &Track, start: HandRef) -> Node {
         match track {
@@ -209,6 +224,7 @@ impl Resolver<'_> {
             start,
             end,
             kind: NodeKind::Toward {
+                detour: self.detour(start.wrist, end.wrist),
                 correction: end.wrist - inner.end.wrist,
                 rotation_change: (rotation * inner.end.rotation.conjugate()).normalize(),
                 shape_end: shape,
@@ -323,7 +339,9 @@ impl Resolver<'_> {
             duration: transition(from.wrist.distance(to.wrist)) * RETURN_FACTOR,
             start: from,
             end: to,
-            kind: NodeKind::Glide,
+            kind: NodeKind::Glide {
+                detour: self.detour(from.wrist, to.wrist),
+            },
         }
     }
 
@@ -333,7 +351,9 @@ impl Resolver<'_> {
             duration,
             start: from,
             end: to,
-            kind: NodeKind::Glide,
+            kind: NodeKind::Glide {
+                detour: self.detour(from.wrist, to.wrist),
+            },
         }
     }
 }
@@ -398,12 +418,13 @@ impl Node {
                 correction,
                 rotation_change,
                 shape_end,
+                detour,
                 ..
             } => {
                 let mut out = inner.eval(t, side);
                 let s = Course::MinJerk.progress(u);
                 let shape_s = Course::MinJerk.progress(u / HANDSHAPE_LEAD);
-                out.wrist += *correction * s;
+                out.wrist += *correction * s + *detour * bulge(s);
                 out.part = out.part.toward(self.end.part.to, s);
                 out.swivel_offset += (self.end.swivel_offset - inner.end.swivel_offset) * s;
                 out.rotation =
@@ -425,10 +446,12 @@ impl Node {
                 };
                 out
             }
-            NodeKind::Glide => {
+            NodeKind::Glide { detour } => {
                 let s = Course::MinJerk.progress(u);
                 let shape_s = Course::MinJerk.progress(u / HANDSHAPE_LEAD);
-                self.start.toward(&self.end, s, shape_s)
+                let mut out = self.start.toward(&self.end, s, shape_s);
+                out.wrist += *detour * bulge(s);
+                out
             }
             NodeKind::Reversed(inner) => inner.eval(
                 inner.duration - t * inner.duration / self.duration.max(f32::MIN_POSITIVE),
@@ -445,7 +468,7 @@ impl Node {
     /// The notated target moments inside this node, at `offset` + local time × `scale`.
     pub fn marks(&self, offset: f32, scale: f32, out: &mut Vec<LocalMark>) {
         match &self.kind {
-            NodeKind::Stroke(_) | NodeKind::Glide | NodeKind::Reversed(_) => {}
+            NodeKind::Stroke(_) | NodeKind::Glide { .. } | NodeKind::Reversed(_) => {}
             NodeKind::Seq(children) => {
                 for (begin, child) in children {
                     child.marks(offset + begin * scale, scale, out);

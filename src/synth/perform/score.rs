@@ -5,6 +5,7 @@
 
 use glam::Vec3;
 
+use super::detour::KeepOut;
 use super::goal::{HandGoal, HandNow, PostureGoals, PostureSource};
 use super::hand_point::HandChain;
 use super::options::{PerformOptions, SignInput};
@@ -70,6 +71,8 @@ pub struct ScoreContext<'a> {
     pub rest: [HandRef; 2],
     /// Movement sizes.
     pub sizes: Sizes,
+    /// Where each wrist keeps out of between postures, left then right.
+    pub keep_out: [Option<KeepOut>; 2],
 }
 
 /// Lay out `signs`.
@@ -129,6 +132,7 @@ impl Builder<'_, '_> {
         Resolver {
             chain: self.context.chains[index(side)],
             side,
+            keep_out: self.context.keep_out[index(side)],
         }
     }
 

@@ -1,0 +1,147 @@
+//! Transitions around the body. A transition moves the wrist in a straight line (min-jerk
+//! along it); from a hand hanging beside the thigh to a place in front of the chest that line
+//! cuts through the belly, and no elbow swivel can keep the forearm out, since its end is
+//! the wrist. People bring the hand forward first. So a straight transition whose wrist would
+//! pass closer to the torso than the forearm's radius plus the arm's clearance bows outward,
+//! by `detour · sin(πs)` at progress `s` (zero at both ends, so the notated postures are
+//! unchanged and the bow starts and ends with the min-jerk's zero speed).
+//!
+//! The keep-out zone is the IK's own torso capsule (`synth::rig::arm_environment`) grown by
+//! the forearm's radius and the IK clearance: outside it the forearm's wrist end clears the
+//! torso proxy the metrics check (`metrics::body`). The part of an intrusion that the end
+//! postures already have (a target on the chest) is left alone: that is the placement's.
+
+use std::f32::consts::PI;
+
+use glam::Vec3;
+
+use crate::metrics::{Capsule, closest_points_on_segments};
+
+/// Samples along a transition checked against the keep-out zone: every 5% of the way, a few
+/// millimetres apart on the longest (0.6 m) transitions.
+const SAMPLES: usize = 20;
+/// Largest bow (m): a hand can swing a forearm's length out of its straight way, no more.
+const MAX_DETOUR: f32 = 0.25;
+/// Rounds of widening the bow when the first estimate still leaves a sample inside.
+const ROUNDS: usize = 4;
+/// Below this (m) an intrusion is not worth bowing for (0.5 mm).
+const NEGLIGIBLE: f32 = 5e-4;
+/// When the straight path runs through the keep-out axis itself, it bows forward (the avatar
+/// faces +Z).
+const FORWARD: Vec3 = Vec3::Z;
+
+/// The zone the wrist keeps out of during transitions.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct KeepOut {
+    /// The torso capsule grown by the forearm's radius and the arm's clearance.
+    zone: Capsule,
+}
+
+impl KeepOut {
+    /// The zone around `torso` for a forearm of `forearm_radius` keeping `clearance` (m).
+    pub fn new(torso: &Capsule, forearm_radius: f32, clearance: f32) -> KeepOut {
+        KeepOut {
+            zone: Capsule::new(torso.a, torso.b, torso.radius + forearm_radius + clearance),
+        }
+    }
+
+    /// How far `point` lies inside the zone (m; 0 outside) and the outward direction there.
+    fn intrusion(&self, point: Vec3) -> (f32, Vec3) {
+        let closest = closest_points_on_segments(point, point, self.zone.a, self.zone.b);
+        let away = point - closest.on_second;
+        let direction = away.normalize_or(FORWARD);
+        ((self.zone.radius - away.length()).max(0.0), direction)
+    }
+
+    /// The bow (peak displacement, reached half-way) that keeps the straight wrist path from
+    /// `from` to `to` out of the zone, beyond what its ends already intrude; zero when the
+    /// path is clear or cannot be measured.
+    pub fn detour(&self, from: Vec3, to: Vec3) -> Vec3 {
+        if !from.is_finite() || !to.is_finite() {
+            return Vec3::ZERO;
+        }
+        let (start_in, _) = self.intrusion(from);
+        let (end_in, _) = self.intrusion(to);
+        let excess = |s: f32, bow: Vec3| {
+            let point = from.lerp(to, s) + bow * bulge(s);
+            let (depth, direction) = self.intrusion(point);
+            (depth - (start_in + (end_in - start_in) * s), direction)
+        };
+        // The direction: outward at the deepest sample of the straight path.
+        let deepest = (1..SAMPLES)
+            .map(|i| i as f32 / SAMPLES as f32)
+            .map(|s| (s, excess(s, Vec3::ZERO)))
+            .max_by(|a, b| a.1.0.total_cmp(&b.1.0));
+        let Some((_, (depth, direction))) = deepest else {
+            return Vec3::ZERO;
+        };
+        if depth <= NEGLIGIBLE {
+            return Vec3::ZERO;
+        }
+        let mut amount = 0.0;
+        for _ in 0..ROUNDS {
+            let bow = direction * amount;
+            let needed = (1..SAMPLES)
+                .map(|i| i as f32 / SAMPLES as f32)
+                .map(|s| {
+                    let (depth, outward) = excess(s, bow);
+                    // Moving along `direction` gains only its outward part.
+                    depth / (bulge(s) * direction.dot(outward).max(0.3))
+                })
+                .fold(0.0f32, f32::max);
+            if needed <= NEGLIGIBLE {
+                break;
+            }
+            amount = (amount + needed).min(MAX_DETOUR);
+            if amount >= MAX_DETOUR {
+                break;
+            }
+        }
+        direction * amount
+    }
+}
+
+/// The bow's shape along the way: 0 at both ends, 1 half-way.
+pub fn bulge(s: f32) -> f32 {
+    (PI * s.clamp(0.0, 1.0)).sin()
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    fn torso() -> Capsule {
+        Capsule::new(Vec3::new(0.0, 1.14, 0.0), Vec3::new(0.0, 1.335, 0.0), 0.12)
+    }
+
+    #[test]
+    fn a_path_through_the_belly_bows_out_and_clears_it() {
+        let keep_out = KeepOut::new(&torso(), 0.04, 0.01);
+        // Hanging beside the thigh → in front of the chest: the straight line passes 0.13 m
+        // from the axis, inside the 0.17 m zone.
+        let (from, to) = (Vec3::new(-0.2, 0.85, 0.0), Vec3::new(-0.03, 1.3, 0.19));
+        let bow = keep_out.detour(from, to);
+        assert!(bow.length() > 0.01, "{bow}");
+        for i in 0..=100 {
+            let s = i as f32 / 100.0;
+            let point = from.lerp(to, s) + bow * bulge(s);
+            let (depth, _) = keep_out.intrusion(point);
+            assert!(depth < 2e-3, "s {s}: {depth} m inside");
+        }
+        // The ends are where they were.
+        assert_eq!(bulge(0.0), 0.0);
+        assert!(bulge(1.0).abs() < 1e-6);
+    }
+
+    #[test]
+    fn a_clear_path_and_an_end_on_the_body_are_left_straight() {
+        let keep_out = KeepOut::new(&torso(), 0.04, 0.01);
+        let clear = keep_out.detour(Vec3::new(-0.3, 1.2, 0.3), Vec3::new(0.3, 1.2, 0.3));
+        assert_eq!(clear, Vec3::ZERO);
+        // Straight in to a place on the chest: only the end intrudes, and that is the
+        // placement's, not the transition's.
+        let into = keep_out.detour(Vec3::new(0.0, 1.25, 0.4), Vec3::new(0.0, 1.25, 0.15));
+        assert_eq!(into, Vec3::ZERO);
+        assert_eq!(keep_out.detour(Vec3::NAN, Vec3::ZERO), Vec3::ZERO);
+    }
+}
