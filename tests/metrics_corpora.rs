@@ -117,6 +117,8 @@ struct Collected {
     signs: usize,
     location_mm: Vec<f32>,
     contact_miss_mm: Vec<f32>,
+    /// Contact misses, and those whose target itself lies outside the pass band.
+    contact_misses: (usize, usize),
     penetration_mm: Vec<f32>,
     limit_deg: Vec<f32>,
     palm_deg: Vec<f32>,
@@ -142,6 +144,7 @@ fn run(avatar: &Avatar, signs: &[(String, SignInput)]) -> Collected {
         signs: 0,
         location_mm: Vec::new(),
         contact_miss_mm: Vec::new(),
+        contact_misses: (0, 0),
         penetration_mm: Vec::new(),
         limit_deg: Vec::new(),
         palm_deg: Vec::new(),
@@ -177,6 +180,10 @@ fn run(avatar: &Avatar, signs: &[(String, SignInput)]) -> Collected {
             out.location_mm.push(t.location_error * 1e3);
             if let Some(c) = &t.contact {
                 out.contact_miss_mm.push(c.miss * 1e3);
+                if c.miss > 0.0 {
+                    out.contact_misses.0 += 1;
+                    out.contact_misses.1 += usize::from(c.aimed_off_skin());
+                }
             }
             out.palm_deg.extend(t.palm_error.map(f32::to_degrees));
             out.finger_deg.extend(t.finger_error.map(f32::to_degrees));
@@ -308,6 +315,10 @@ fn print_table(corpus: &str, c: &Collected) {
     println!(
         "penetration warnings by pair (signs): {}",
         top(c.penetration_pairs.clone().into_iter().collect())
+    );
+    println!(
+        "contact misses (targets): {}, of which the target itself lies outside the band: {}",
+        c.contact_misses.0, c.contact_misses.1
     );
 }
 

@@ -152,9 +152,31 @@ fn a_touch_that_stops_two_centimetres_short_is_a_located_contact_warning() {
     assert_eq!(missed.len(), 1, "{warnings:?}");
     assert_eq!(missed[0].time, Some(0.5));
     assert!(
-        missed[0].message.contains("chin, touch"),
+        missed[0].message.contains("chin, touch") && !missed[0].message.contains("itself"),
         "{}",
         missed[0].message
+    );
+    // A touch whose target was itself resolved 2 cm off the skin, the hand exactly on it:
+    // the miss is the target's, and the warning says so.
+    let mut aimed_off = animation.clone();
+    let mark = &mut aimed_off.targets[0];
+    let world = avatar
+        .skeleton
+        .forward_kinematics(&animation.sample(mark.time));
+    mark.position = world.point(mark.hand_joint, mark.hand_offset);
+    let metrics = report(&aimed_off, avatar).unwrap();
+    let contact = metrics.targets[0].contact.as_ref().unwrap();
+    assert!(metrics.targets[0].location_error < 1e-4);
+    assert!(contact.aimed_off_skin() && (contact.target_gap - 0.02).abs() < 4e-3);
+    let warning = metrics
+        .warnings()
+        .into_iter()
+        .find(|w| w.kind == WarningKind::ContactMissed)
+        .unwrap();
+    assert!(
+        warning.message.contains("the target itself lies") && warning.message.contains("off"),
+        "{}",
+        warning.message
     );
     // The same hand position is a good "close".
     let close = reach_and_return(avatar, Side::Right, "chin", 0.02, 0.02, 30.0);

@@ -65,6 +65,20 @@ pub struct ContactMetrics {
     pub part: String,
     /// How far the gap lies outside the kind's pass band (m; 0 when it passes).
     pub miss: f32,
+    /// The signed gap between the target position itself and the nearest skin (m). A target
+    /// resolved between two skin sites (the midpoint of a chord across the cheek, 5–14 mm
+    /// inside it) or beside one can lie off the skin: a hand placed exactly there misses
+    /// the contact by the placement's aim, not by the performance.
+    pub target_gap: f32,
+}
+
+impl ContactMetrics {
+    /// Whether the target position itself lies outside the kind's pass band, so a miss is
+    /// (at least partly) where the contact was resolved to, not how the hand got there.
+    pub fn aimed_off_skin(&self) -> bool {
+        let (low, high) = self.kind.band();
+        self.target_gap < low || self.target_gap > high
+    }
 }
 
 /// One target moment, measured.
@@ -99,13 +113,18 @@ pub struct HandReference {
     pub rest: HandFrame,
 }
 
-/// The contact `mark` asks for: by its wanted gap, provided its position lies on or near the
-/// skin (within [`CONTACT_TARGET_MAX_GAP`]). A position out in front of the body is a place
-/// in signing space whatever gap the mark carries, and has no contact to check.
-fn contact_kind(avatar: &Avatar, world: &WorldPose, mark: &TargetMark) -> Option<ContactKind> {
+/// The contact `mark` asks for and its position's own skin gap: by its wanted gap, provided
+/// its position lies on or near the skin (within [`CONTACT_TARGET_MAX_GAP`]). A position out
+/// in front of the body is a place in signing space whatever gap the mark carries, and has
+/// no contact to check.
+fn contact_kind(
+    avatar: &Avatar,
+    world: &WorldPose,
+    mark: &TargetMark,
+) -> Option<(ContactKind, f32)> {
     let kind = ContactKind::for_wanted_gap(mark.wanted_distance)?;
     let (gap, _) = nearest_skin(avatar, world, mark.position, mark.side)?;
-    (gap <= CONTACT_TARGET_MAX_GAP).then_some(kind)
+    (gap <= CONTACT_TARGET_MAX_GAP).then_some((kind, gap))
 }
 
 /// Measures `mark` (the animation's target number `index`) in the pose `world` at its moment.
@@ -117,7 +136,7 @@ pub fn measure_target(
     mark: &TargetMark,
 ) -> TargetMetrics {
     let point = world.point(mark.hand_joint, mark.hand_offset);
-    let contact = contact_kind(avatar, world, mark).and_then(|kind| {
+    let contact = contact_kind(avatar, world, mark).and_then(|(kind, target_gap)| {
         let (gap, part) = nearest_skin(avatar, world, point, mark.side)?;
         let (low, high) = kind.band();
         Some(ContactMetrics {
@@ -126,6 +145,7 @@ pub fn measure_target(
             gap,
             part: part.name.clone(),
             miss: (low - gap).max(gap - high).max(0.0),
+            target_gap,
         })
     });
     let actual = world.orientations[hand.wrist.0];

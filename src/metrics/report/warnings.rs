@@ -73,13 +73,28 @@ fn contact_warning(target: &TargetMetrics, out: &mut Vec<SynthWarning>) {
     } else {
         format!("{:.1} mm from the {}", contact.gap * 1e3, contact.part)
     };
+    // Where the miss is the target's own (resolved off the skin), say so: the hand did what
+    // it was asked, the location resolution did not.
+    let aim = if contact.aimed_off_skin() {
+        let side = if contact.target_gap < 0.0 {
+            "inside"
+        } else {
+            "off"
+        };
+        format!(
+            " (the target itself lies {:.1} mm {side} the skin)",
+            contact.target_gap.abs() * 1e3
+        )
+    } else {
+        String::new()
+    };
     out.push(SynthWarning {
         sign: target.sign,
         span: None,
         time: Some(target.time),
         kind: WarningKind::ContactMissed,
         message: format!(
-            "{} ({} hand) at {:.2} s: the hand is {state}; {} wants {:.0}…{:.0} mm",
+            "{} ({} hand) at {:.2} s: the hand is {state}; {} wants {:.0}…{:.0} mm{aim}",
             target.label,
             side_name(target.side),
             target.time,
