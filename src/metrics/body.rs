@@ -5,7 +5,7 @@
 
 use glam::Vec3;
 
-use super::capsule::Capsule;
+use super::capsule::{Capsule, TaperedCapsule};
 use crate::avatar::{Avatar, JointId, Side, WorldPose};
 use crate::synth::rig::{RigError, arm_environment, arm_rig, joint};
 
@@ -48,7 +48,10 @@ impl CarriedCapsule {
 #[derive(Clone, Copy, Debug, PartialEq)]
 struct ArmProxies {
     upper_arm: CarriedCapsule,
+    /// Elbow → wrist, with the elbow's radius (`radius`) …
     forearm: CarriedCapsule,
+    /// … tapering to this at the wrist.
+    forearm_wrist_radius: f32,
     hand: CarriedCapsule,
 }
 
@@ -79,8 +82,10 @@ pub struct PosedBody {
 pub struct PosedArm {
     /// Shoulder → elbow.
     pub upper_arm: Capsule,
-    /// Elbow → wrist.
-    pub forearm: Capsule,
+    /// Elbow → wrist, tapering as the avatar's forearm does (40 → 25 mm on the default
+    /// arm): with the elbow's radius all along it, a wrist near the chest read 15 mm deeper
+    /// than the arm is.
+    pub forearm: TaperedCapsule,
     /// Wrist → the knuckles' centre, as thick as the palm: the capsule inscribed in the
     /// palm, so any overlap it shows is a real one.
     pub hand: Capsule,
@@ -130,7 +135,15 @@ impl BodyProxies {
     pub fn pose(&self, pose: &WorldPose) -> PosedBody {
         let arm = |proxies: &ArmProxies| PosedArm {
             upper_arm: proxies.upper_arm.world(pose),
-            forearm: proxies.forearm.world(pose),
+            forearm: {
+                let c = proxies.forearm.world(pose);
+                TaperedCapsule {
+                    a: c.a,
+                    b: c.b,
+                    radius_a: c.radius,
+                    radius_b: proxies.forearm_wrist_radius,
+                }
+            },
             hand: proxies.hand.world(pose),
         };
         PosedBody {
@@ -154,6 +167,7 @@ fn arm_proxies(avatar: &Avatar, side: Side) -> Result<ArmProxies, RigError> {
         knuckles += centre(joint(avatar, &format!("{p}metacarpophalangeal_{digit}"))?) / 4.0;
     }
     let hand_radius = palm_half_thickness(avatar, side).unwrap_or(rig.forearm_radius);
+    let forearm_wrist_radius = forearm_wrist_radius(avatar, side).unwrap_or(rig.forearm_radius);
     let on = |id: JointId| Anchor {
         joint: id,
         offset: Vec3::ZERO,
@@ -169,12 +183,22 @@ fn arm_proxies(avatar: &Avatar, side: Side) -> Result<ArmProxies, RigError> {
             b: on(wrist),
             radius: rig.forearm_radius,
         },
+        forearm_wrist_radius,
         hand: CarriedCapsule {
             a: on(wrist),
             b: Anchor::at_rest(avatar, wrist, knuckles),
             radius: hand_radius,
         },
     })
+}
+
+/// The avatar's forearm radius at the wrist (its forearm capsule's wrist end).
+pub fn forearm_wrist_radius(avatar: &Avatar, side: Side) -> Option<f32> {
+    let part = avatar.geometry.part(&format!("{}forearm", side.prefix()))?;
+    match part.shape {
+        crate::avatar::Shape::Capsule { radius_b, .. } => Some(radius_b),
+        _ => None,
+    }
 }
 
 /// Half the palm box's thickness (its smallest half extent).

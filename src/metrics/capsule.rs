@@ -130,9 +130,101 @@ impl Capsule {
     }
 }
 
+/// Ternary-search steps of [`TaperedCapsule::surface_distance`]: (2/3)⁶⁰ of the axis, far
+/// below a micrometre.
+const TAPER_SEARCH_STEPS: usize = 60;
+
+/// A capsule whose radius varies linearly along its axis (a rounded cone: the union of the
+/// balls of radius `radius_a … radius_b` centred along `a … b`), like the avatar's forearm,
+/// 40 mm at the elbow and 25 mm at the wrist.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct TaperedCapsule {
+    /// One end of the axis.
+    pub a: Vec3,
+    /// The other end of the axis.
+    pub b: Vec3,
+    /// Radius at `a`.
+    pub radius_a: f32,
+    /// Radius at `b`.
+    pub radius_b: f32,
+}
+
+impl TaperedCapsule {
+    /// The radius at `s` of the way from `a` to `b`.
+    pub fn radius_at(&self, s: f32) -> f32 {
+        self.radius_a + (self.radius_b - self.radius_a) * s.clamp(0.0, 1.0)
+    }
+
+    /// Signed distance between this surface and `other`'s (negative: the depth of
+    /// interpenetration). Over the axis it is `dist(axis point, other's axis) − radius −
+    /// other's radius`, convex in the axis parameter (a distance to a segment minus a linear
+    /// radius), so a ternary search finds its least value.
+    pub fn surface_distance(&self, other: &Capsule) -> f32 {
+        let at = |s: f32| {
+            let point = self.a.lerp(self.b, s);
+            closest_point_on_segment(point, other.a, other.b)
+                .1
+                .distance(point)
+                - self.radius_at(s)
+                - other.radius
+        };
+        let (mut low, mut high) = (0.0f32, 1.0f32);
+        for _ in 0..TAPER_SEARCH_STEPS {
+            let m1 = low + (high - low) / 3.0;
+            let m2 = high - (high - low) / 3.0;
+            if at(m1) <= at(m2) {
+                high = m2;
+            } else {
+                low = m1;
+            }
+        }
+        at(0.5 * (low + high)).min(at(0.0)).min(at(1.0))
+    }
+
+    /// Penetration depth into `other` (0 when apart or touching).
+    pub fn penetration(&self, other: &Capsule) -> f32 {
+        (-self.surface_distance(other)).max(0.0)
+    }
+}
+
 #[cfg(test)]
 mod tests {
     use super::*;
+
+    #[test]
+    fn a_tapered_capsule_is_as_thick_as_its_radius_where_it_touches() {
+        let torso = Capsule::new(Vec3::ZERO, Vec3::Y, 0.1);
+        // Parallel to the torso's axis 0.13 m away, 40 mm thick at the bottom, 25 at the top:
+        // the bottom end reaches into the torso by 10 mm.
+        let forearm = TaperedCapsule {
+            a: Vec3::new(0.13, 0.0, 0.0),
+            b: Vec3::new(0.13, 1.0, 0.0),
+            radius_a: 0.04,
+            radius_b: 0.025,
+        };
+        assert!((forearm.penetration(&torso) - 0.01).abs() < 1e-5);
+        // Turned round, the thin end is the one at the bottom: the thick end still is
+        // the deepest point.
+        let turned = TaperedCapsule {
+            a: forearm.b,
+            b: forearm.a,
+            radius_a: 0.025,
+            radius_b: 0.04,
+        };
+        assert!((turned.penetration(&torso) - 0.01).abs() < 1e-5);
+        // Crossing the torso's axis at its thin end: that end's radius counts.
+        let crossing = TaperedCapsule {
+            a: Vec3::new(0.5, 0.5, 0.0),
+            b: Vec3::new(0.12, 0.5, 0.0),
+            radius_a: 0.04,
+            radius_b: 0.025,
+        };
+        assert!((crossing.surface_distance(&torso) - (0.12 - 0.1 - 0.025)).abs() < 1e-5);
+        let uniform = Capsule::new(crossing.a, crossing.b, 0.025);
+        assert!(
+            (crossing.surface_distance(&torso) - uniform.surface_distance(&torso)).abs() < 1e-5
+        );
+    }
 
     #[test]
     fn crossing_segments_meet_at_their_crossing() {

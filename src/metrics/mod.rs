@@ -17,7 +17,7 @@ pub mod report;
 pub mod surface;
 
 pub use angle::angle_between;
-pub use capsule::{Capsule, SegmentClosest, closest_points_on_segments};
+pub use capsule::{Capsule, SegmentClosest, TaperedCapsule, closest_points_on_segments};
 pub use jerk::{JerkError, JerkNormalisation, log_dimensionless_jerk};
 pub use limits::{ExcessSummary, JointRange, summarize_excess};
 pub use report::{MetricsReport, SignMetrics, Worst, report};

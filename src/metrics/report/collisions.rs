@@ -41,7 +41,9 @@ impl BodyPair {
         };
         match self {
             BodyPair::UpperArmTorso(side) => against(&body.arm(side).upper_arm, body.torso),
-            BodyPair::ForearmTorso(side) => against(&body.arm(side).forearm, body.torso),
+            BodyPair::ForearmTorso(side) => body
+                .torso
+                .map_or(0.0, |torso| body.arm(side).forearm.penetration(&torso)),
             BodyPair::HandTorso(side) => against(&body.arm(side).hand, body.torso),
             BodyPair::HandHead(side) => against(&body.arm(side).hand, body.head),
             BodyPair::HandHand => body.left.hand.penetration(&body.right.hand),

@@ -7,8 +7,8 @@
 //! unchanged and the bow starts and ends with the min-jerk's zero speed).
 //!
 //! The keep-out zone is the IK's own torso capsule (`synth::rig::arm_environment`) grown by
-//! the forearm's radius and the IK clearance: outside it the forearm's wrist end clears the
-//! torso proxy the metrics check (`metrics::body`). The part of an intrusion that the end
+//! the forearm's radius at the wrist and the IK clearance: outside it the forearm's wrist end
+//! clears the torso proxy the metrics check (`metrics::body`). The part of an intrusion that the end
 //! postures already have (a target on the chest) is left alone: that is the placement's.
 
 use std::f32::consts::PI;

@@ -19,6 +19,7 @@ use super::score::{Score, ScoreContext, build_score};
 use super::shape::ShapeVector;
 use super::sizes::Sizes;
 use crate::avatar::{Avatar, Pose};
+use crate::metrics::body::forearm_wrist_radius;
 use crate::synth::Side;
 use crate::synth::animation::{Animation, SynthWarning, TargetMark, WarningKind};
 use crate::synth::arm::{ArmEnvironment, ArmPose, ArmRig};
@@ -154,10 +155,14 @@ impl Performer {
             chains: [&self.hands[0].chain, &self.hands[1].chain],
             rest: [self.hands[0].rest, self.hands[1].rest],
             sizes: self.sizes,
+            // The wrist end of the forearm is what a transition brings near the torso: its
+            // radius there is the avatar's forearm's at the wrist.
             keep_out: [&self.hands[0], &self.hands[1]].map(|hand| {
-                self.environment.torso.map(|torso| {
-                    KeepOut::new(&torso, hand.rig.forearm_radius, self.environment.clearance)
-                })
+                let wrist_radius = forearm_wrist_radius(&self.avatar, hand.side)
+                    .unwrap_or(hand.rig.forearm_radius);
+                self.environment
+                    .torso
+                    .map(|torso| KeepOut::new(&torso, wrist_radius, self.environment.clearance))
             }),
         };
         build_score(&context, source, signs, options)
