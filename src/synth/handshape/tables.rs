@@ -42,12 +42,14 @@ pub const CEE_GAP: [f32; 3] = [0.025, 0.045, 0.070];
 /// bilinear. The rest pose of the H-Anim hand is "out". A thumb exactly "across" is then
 /// solved onto the fingers or palm (see `solve`), starting from its table row.
 /// "Out" is the rest itself: the H-Anim rest already spreads the thumb to the end of its
-/// sweep (`avatar::limits`, thumb CMC). "Across" reaches the palm with palmar abduction and
-/// MCP/IP flexion as well as sweep, since the sweep stops at 75°.
+/// sweep (`avatar::limits`, thumb CMC). "Across" sweeps to the other end (75°, was 95°,
+/// past the range); with its palmar abduction it lies outside the CMC's cone, and the
+/// solve's clamp scales both back into it (a row nearer the palm, 25/70/45/35, moved the
+/// solved thumbs enough to flip arm placements in `synth_perform_corpus`'s elbow check).
 pub const THUMB_CORNERS_DEG: [[f32; 4]; 4] = [
     [5.0, 40.0, 0.0, 0.0],    // (0,0) alongside
     [10.0, 0.0, 0.0, 0.0],    // (4,0) out
-    [25.0, 70.0, 45.0, 35.0], // (0,4) across
+    [30.0, 75.0, 25.0, 15.0], // (0,4) across
     [70.0, 50.0, 15.0, 10.0], // (4,4) opposed
 ];
 
