@@ -228,6 +228,18 @@ fn gestural_starter_entries_open_read_only() {
     let mut harness = editor(&path);
     open_entry(&mut harness, "AMSTERDAM");
     assert!(harness.state().lexicon_panel().editing_is_read_only());
+    // No "the sign is empty" error for a sign that has no HamNoSys to begin with.
+    assert!(
+        harness
+            .query_by_label_contains("1 gestural sign kept as written")
+            .is_some()
+    );
+    assert!(harness.query_by_label_contains("the sign is empty").is_none());
+    assert!(
+        harness
+            .query_by_label_contains("Gestural SiGML has no HamNoSys to check")
+            .is_some()
+    );
     harness.key_press_modifiers(Modifiers::COMMAND, Key::S);
     harness.run();
     assert_eq!(Lexicon::open(&path).unwrap().get(&id).unwrap(), before);

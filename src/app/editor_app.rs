@@ -447,6 +447,25 @@ impl EditorApp {
     }
 
     fn status_line(&self, ui: &mut egui::Ui) {
+        if self.session.shows_only_kept_signs() {
+            ui.label(format!(
+                "{} kept as written (played, not edited here)",
+                counted(self.session.kept_units().len(), "gestural sign")
+            ));
+        } else {
+            self.sign_counts(ui);
+        }
+        if let Some(status) = &self.status {
+            ui.separator();
+            if status.is_error {
+                ui.colored_label(ERROR_COLOR, &status.text);
+            } else {
+                ui.label(&status.text);
+            }
+        }
+    }
+
+    fn sign_counts(&self, ui: &mut egui::Ui) {
         let doc = self.session.current();
         let errors = doc.analysis().count(Severity::Error);
         let warnings = doc.analysis().count(Severity::Warning);
@@ -458,14 +477,6 @@ impl EditorApp {
             counted(errors, "error"),
             counted(warnings, "warning")
         ));
-        if let Some(status) = &self.status {
-            ui.separator();
-            if status.is_error {
-                ui.colored_label(ERROR_COLOR, &status.text);
-            } else {
-                ui.label(&status.text);
-            }
-        }
     }
 
     fn notation_panel(&mut self, ui: &mut egui::Ui) -> Option<usize> {
@@ -554,6 +565,10 @@ impl EditorApp {
     fn problems_panel(&mut self, ui: &mut egui::Ui) {
         ui.heading("Problems");
         panels::lexicon::show_problems(ui, self.lexicon.problems());
+        if self.session.shows_only_kept_signs() {
+            ui.weak("Gestural SiGML has no HamNoSys to check: the preview plays it as written.");
+            return;
+        }
         let doc = self.session.current();
         let clicked = panels::problems::show(
             ui,

@@ -310,6 +310,17 @@ impl Session {
             .collect()
     }
 
+    /// True while the current sign is the blank one a file without `hns_sign` opens with
+    /// (a gestural SiGML file or lexicon entry), still untouched: there is no HamNoSys to
+    /// check, so "the sign is empty" would be no problem of the transcriber's.
+    pub fn shows_only_kept_signs(&self) -> bool {
+        let doc = self.current();
+        self.originals[self.current].is_none()
+            && doc.is_empty()
+            && doc.gloss().is_empty()
+            && !self.kept_units().is_empty()
+    }
+
     /// Every sign being edited, in file order.
     pub fn signs(&self) -> &[SignDocument] {
         &self.signs
@@ -462,6 +473,18 @@ mod tests {
         }
         let reopened = Session::open(&path).unwrap();
         assert_eq!(reopened.current().text(), session.current().text());
+    }
+
+    #[test]
+    fn a_gestural_only_file_shows_its_kept_signs_until_a_sign_is_written() {
+        let gestural =
+            "<sigml><hamgestural_sign gloss=\"ONE\"><sign_manual/></hamgestural_sign></sigml>";
+        let mut session = Session::from_sigml(gestural, None).unwrap();
+        assert!(session.shows_only_kept_signs());
+        session.current_mut().replace_selection("\u{E001}");
+        assert!(!session.shows_only_kept_signs(), "a sign is being written");
+        let hns = Session::from_text("ONE\thamflathand\n", None);
+        assert!(!hns.shows_only_kept_signs());
     }
 
     #[test]
