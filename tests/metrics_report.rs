@@ -333,10 +333,15 @@ fn nose_then_chin(avatar: &Avatar, fps: f32) -> Animation {
 
 #[test]
 fn a_minimum_jerk_stroke_scores_its_textbook_ldlj_and_a_shaky_one_much_lower() {
-    // The default avatar: on the compact one the arm IK currently puts the nose and the chin
-    // on different elbow branches (the elbow 0.43 m apart, raised above the shoulder for the
-    // nose), so a joint-space blend between them is no single stroke (LDLJ −6.3).
-    let avatar = &avatars()[0];
+    // Both avatars: on the compact one the arm IK once put the nose and the chin on different
+    // elbow branches (the elbow 0.43 m apart, raised above the shoulder for the nose), and a
+    // joint-space blend between them was no single stroke (LDLJ −6.3).
+    for avatar in &avatars() {
+        min_jerk_stroke_on(avatar);
+    }
+}
+
+fn min_jerk_stroke_on(avatar: &Avatar) {
     let animation = nose_then_chin(avatar, 60.0);
     let metrics = report(&animation, avatar).unwrap();
     assert_eq!(
