@@ -259,3 +259,64 @@ fn the_preview_marks_only_the_current_signs_targets() {
     }
     assert!(current_targets(&animation, matka.end + 0.1).is_empty());
 }
+
+/// NGT signs whose movement is a straight movement in parallel with a target posture
+/// (`par_motion` of a `directedmotion` and a `tgt_motion`), with the notated direction of
+/// that straight movement (H-Anim frame: +Z out, +X the signer's left).
+const PARALLEL_TARGETS: [(&str, Vec3); 3] = [
+    (
+        "CI",
+        Vec3::new(
+            std::f32::consts::FRAC_1_SQRT_2,
+            0.0,
+            std::f32::consts::FRAC_1_SQRT_2,
+        ),
+    ),
+    ("AANWIJZEN", Vec3::NEG_Z),
+    ("KLACHT", Vec3::Z),
+];
+
+/// A straight movement in parallel with a target ends at the target and still leaves in its
+/// own direction. The parallel sum added the straight displacement to the path already bent
+/// to the target: the hand ended a movement length (194 mm) past it (CI 194 mm, now within
+/// the location tolerance). Bent straight to the target, CI (from the ear back to the ear)
+/// would not move out-left at all.
+#[test]
+fn a_straight_movement_in_parallel_with_a_target_ends_at_it_leaving_in_its_direction() {
+    use signloom::metrics::report;
+    use signloom::metrics::report::tolerances::LOCATION_TOLERANCE;
+    let avatar = &avatars()[0];
+    let wrist = joint(avatar, "r_radiocarpal");
+    for (gloss, direction) in PARALLEL_TARGETS {
+        let animation = perform(avatar, &ngt(gloss), &still());
+        let measured = report(&animation, avatar).expect("a signing avatar");
+        let right: Vec<_> = measured
+            .targets
+            .iter()
+            .filter(|t| t.side == Side::Right)
+            .collect();
+        assert!(right.len() >= 2, "{gloss}: a start and a target");
+        for target in &right {
+            assert!(
+                target.location_error <= LOCATION_TOLERANCE,
+                "{gloss}: {} missed by {:.1} mm",
+                target.label,
+                target.location_error * 1e3
+            );
+        }
+        // The first movement, from the start posture to the parallel target.
+        let (from, to) = (right[0].time, right[1].time);
+        let wrists = path(avatar, &animation, wrist, Vec3::ZERO);
+        let frame = |t: f32| ((t * animation.fps()).round() as usize).min(wrists.len() - 1);
+        let start = wrists[frame(from)];
+        let out = wrists[frame(from)..=frame(to)]
+            .iter()
+            .map(|w| (*w - start).dot(direction))
+            .fold(f32::MIN, f32::max);
+        assert!(
+            out > 0.02,
+            "{gloss}: the wrist goes only {:.1} mm in the notated direction",
+            out * 1e3
+        );
+    }
+}

@@ -10,7 +10,7 @@ use super::hand_point::HandChain;
 use super::reference::HandRef;
 use super::shape::ShapeVector;
 use super::timing::{HANDSHAPE_LEAD, REPEAT_FACTOR, RETURN_FACTOR, transition};
-use super::track::{GoalNote, RepeatMode, RepeatPlan, Stroke, Track};
+use super::track::{Bend, GoalNote, RepeatMode, RepeatPlan, Stroke, Track};
 use crate::notation::Span;
 use crate::synth::Side;
 
@@ -59,6 +59,7 @@ enum NodeKind {
         rotation_change: Quat,
         shape_end: ShapeVector,
         mark: Option<Box<LocalMark>>,
+        bend: Bend,
     },
     /// The inner node bent by `bulge · sin²(πu)` so it passes the brushed place half-way.
     Brush {
@@ -128,7 +129,7 @@ impl Resolver<'_> {
                 node.end = node.eval(duration, self.side);
                 node
             }
-            Track::Toward(inner, goal, note) => self.toward(inner, goal, note, start),
+            Track::Toward(inner, goal, note, bend) => self.toward(inner, goal, note, *bend, start),
             Track::Repeat(inner, plan) => self.repeat(inner, plan, start),
             Track::Brush(inner, place, note) => self.brush(inner, place, note, start),
         }
@@ -166,7 +167,14 @@ impl Resolver<'_> {
         }
     }
 
-    fn toward(&self, inner: &Track, goal: &HandGoal, note: &GoalNote, start: HandRef) -> Node {
+    fn toward(
+        &self,
+        inner: &Track,
+        goal: &HandGoal,
+        note: &GoalNote,
+        bend: Bend,
+        start: HandRef,
+    ) -> Node {
         let inner = self.resolve(inner, start);
         let part = goal
             .place
@@ -214,6 +222,7 @@ impl Resolver<'_> {
                 shape_end: shape,
                 inner: Box::new(inner),
                 mark,
+                bend,
             },
         }
     }
@@ -398,12 +407,17 @@ impl Node {
                 correction,
                 rotation_change,
                 shape_end,
+                bend,
                 ..
             } => {
                 let mut out = inner.eval(t, side);
                 let s = Course::MinJerk.progress(u);
                 let shape_s = Course::MinJerk.progress(u / HANDSHAPE_LEAD);
-                out.wrist += *correction * s;
+                out.wrist += *correction
+                    * match bend {
+                        Bend::Along => s,
+                        Bend::Lagging => s * s,
+                    };
                 out.part = out.part.toward(self.end.part.to, s);
                 out.swivel_offset += (self.end.swivel_offset - inner.end.swivel_offset) * s;
                 out.rotation =

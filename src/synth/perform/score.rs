@@ -17,7 +17,7 @@ use super::timeline::HandTimeline;
 use super::timing::{
     END_PAUSE, FINAL_HOLD, INITIAL_HOLD, MANNER_HOLD, START_PAUSE, TO_REST_FACTOR, transition,
 };
-use super::track::{GoalNote, Track};
+use super::track::{Bend, GoalNote, Track};
 use crate::notation::Span;
 use crate::phonology::defaults::duration_factor;
 use crate::phonology::{Manual, SignSpans};
@@ -456,6 +456,7 @@ impl Builder<'_, '_> {
                 Box::new(Track::hold(1.0)),
                 Box::new(goal.clone()),
                 note.clone(),
+                Bend::Along,
             ),
             from,
         );
@@ -523,6 +524,7 @@ fn probe_with(
             Box::new(Track::hold(duration)),
             Box::new(goal.clone()),
             note,
+            Bend::Along,
         ),
         from,
     )

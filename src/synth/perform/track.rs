@@ -72,6 +72,18 @@ pub struct GoalNote {
     pub span: Option<Span>,
 }
 
+/// How a track toward a goal is bent onto it.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum Bend {
+    /// The correction to the goal unfolds with the inner track's own progress: a movement
+    /// toward a target (`tgt_motion`, `hammover` + location) heads for the target all along.
+    Along,
+    /// The correction lags the inner movement (progress squared): movements in parallel with a
+    /// target posture (`par_motion` of a movement and a `tgt_motion`) leave in their own
+    /// direction and the hand still ends at the target.
+    Lagging,
+}
+
 /// One hand's planned movement.
 #[derive(Clone, Debug, PartialEq)]
 pub enum Track {
@@ -83,7 +95,7 @@ pub enum Track {
     Par(Vec<Track>),
     /// The inner track, bent so that it ends at the goal; rotation and handshape move to the
     /// goal's over the same time (the handshape leading).
-    Toward(Box<Track>, Box<HandGoal>, GoalNote),
+    Toward(Box<Track>, Box<HandGoal>, GoalNote, Bend),
     /// Repeated.
     Repeat(Box<Track>, RepeatPlan),
     /// The inner track bent so that, half-way, the hand part touches the place on the way
@@ -108,9 +120,12 @@ impl Track {
             }),
             Track::Seq(parts) => Track::Seq(parts.iter().map(|t| t.mirrored(axes)).collect()),
             Track::Par(parts) => Track::Par(parts.iter().map(|t| t.mirrored(axes)).collect()),
-            Track::Toward(inner, goal, note) => {
-                Track::Toward(Box::new(inner.mirrored(axes)), goal.clone(), note.clone())
-            }
+            Track::Toward(inner, goal, note, bend) => Track::Toward(
+                Box::new(inner.mirrored(axes)),
+                goal.clone(),
+                note.clone(),
+                *bend,
+            ),
             Track::Brush(inner, place, note) => {
                 Track::Brush(Box::new(inner.mirrored(axes)), place.clone(), note.clone())
             }
@@ -139,7 +154,7 @@ impl Track {
                 .iter()
                 .map(Track::nominal_duration)
                 .fold(0.0, f32::max),
-            Track::Toward(inner, _, _) | Track::Brush(inner, _, _) => inner.nominal_duration(),
+            Track::Toward(inner, _, _, _) | Track::Brush(inner, _, _) => inner.nominal_duration(),
             Track::Repeat(inner, plan) => inner.nominal_duration() * plan.performances as f32,
         }
     }

@@ -12,7 +12,7 @@ use crate::synth::perform::course::Course;
 use crate::synth::perform::goal::HandGoal;
 use crate::synth::perform::path::Path;
 use crate::synth::perform::timing::{REPLACEMENT_STROKE, transition, with_timing};
-use crate::synth::perform::track::{GoalNote, Stroke, Track};
+use crate::synth::perform::track::{Bend, GoalNote, Stroke, Track};
 
 /// Fused movements flow into each other without stopping, so together they take this
 /// fraction of their separate durations (my estimate: the stops between them, about a fifth
@@ -49,7 +49,7 @@ pub(super) fn plan_motion(p: &mut Planner<'_>, motion: &Motion, span: Option<Spa
         MotionKind::NoMotion => HandsTrack::one(Track::hold(0.0)),
         MotionKind::Parallel(children) => {
             let planned: Vec<HandsTrack> = children.iter().map(|m| p.plan(m)).collect();
-            combine(planned, Track::Par)
+            combine(planned, parallel)
         }
         MotionKind::Sequence(children) => {
             let planned: Vec<HandsTrack> = children.iter().map(|m| p.plan(m)).collect();
@@ -131,6 +131,47 @@ fn combine(planned: Vec<HandsTrack>, make: fn(Vec<Track>) -> Track) -> HandsTrac
     HandsTrack {
         dominant: single_or(dominant, make),
         nondominant: any_other.then(|| single_or(nondominant, make)),
+    }
+}
+
+/// Tracks at the same time. A target posture among them (a `tgt_motion` in a `par_motion`)
+/// is where the whole parallel movement ends: the other movements are bent onto it, lagging
+/// so that they still leave in their own direction. Summing the target's approach with a
+/// straight movement instead would end the hand a movement length past the target.
+fn parallel(tracks: Vec<Track>) -> Track {
+    let mut parts = Vec::with_capacity(tracks.len());
+    let mut goals = Vec::new();
+    for track in tracks {
+        match track {
+            Track::Toward(inner, goal, note, _) => {
+                parts.push(*inner);
+                goals.push((goal, note));
+            }
+            other => parts.push(other),
+        }
+    }
+    // Only a path of its own needs room to show; a wrist or finger movement over the
+    // approach keeps the approach's own time course.
+    let bend = if parts.iter().any(moves) {
+        Bend::Lagging
+    } else {
+        Bend::Along
+    };
+    goals
+        .into_iter()
+        .fold(single_or(parts, Track::Par), |track, (goal, note)| {
+            Track::Toward(Box::new(track), goal, note, bend)
+        })
+}
+
+/// Whether `track` moves the wrist along a path of its own.
+fn moves(track: &Track) -> bool {
+    match track {
+        Track::Stroke(stroke) => stroke.path != Path::Still,
+        Track::Seq(parts) | Track::Par(parts) => parts.iter().any(moves),
+        Track::Toward(inner, ..) | Track::Brush(inner, ..) | Track::Repeat(inner, _) => {
+            moves(inner)
+        }
     }
 }
 
@@ -279,7 +320,7 @@ impl Planner<'_> {
         });
         let note = GoalNote { span };
         let wrap = |track: Track, goal: Option<HandGoal>| match goal {
-            Some(goal) => Track::Toward(Box::new(track), Box::new(goal), note.clone()),
+            Some(goal) => Track::Toward(Box::new(track), Box::new(goal), note.clone(), Bend::Along),
             None => track,
         };
         let duration = inner.dominant.nominal_duration();
