@@ -227,3 +227,67 @@ fn elbows_move_continuously_through_real_signs() {
         &jumps[..5.min(jumps.len())]
     );
 }
+
+/// Worst excess of either elbow beyond the avatar's limits over an animation (rad), from the
+/// performance report.
+fn worst_elbow_excess(avatar: &Avatar, animation: &Animation) -> f32 {
+    signloom::metrics::report(animation, avatar)
+        .expect("a signing avatar")
+        .limits
+        .iter()
+        .filter(|l| l.joint_name.ends_with("_elbow"))
+        .map(|l| l.peak.summary.max)
+        .fold(0.0, f32::max)
+}
+
+/// The elbow is a hinge with a twist, and stays one while the arm cross-fades between two
+/// solutions. Slerping the forearm's world rotation took it off its hinge mid-movement: NGT
+/// BELEEFD 43°, CIJFER 164° past the avatar's elbow limits, and 90 of every tenth NGT sign
+/// (221) past the 2° gate; now none of them.
+#[test]
+fn elbows_stay_hinges_through_real_signs() {
+    use signloom::metrics::report::tolerances::LIMIT_TOLERANCE;
+    let avatar = &avatars()[0];
+    let mut performer = Performer::new(avatar).unwrap();
+    let options = PerformOptions {
+        fps: 60.0,
+        ..PerformOptions::default()
+    };
+    let dir = PathBuf::from(env!("CARGO_MANIFEST_DIR")).join("tests/corpora/ngt-gestural");
+    for gloss in ["BELEEFD", "CIJFER"] {
+        let text = std::fs::read_to_string(dir.join(format!("{gloss}.sigml"))).unwrap();
+        let signs: Vec<SignInput> = gestural(&text)
+            .into_iter()
+            .map(SignInput::unlocated)
+            .collect();
+        let worst = worst_elbow_excess(avatar, &performer.perform(&signs, &options));
+        assert!(
+            worst <= LIMIT_TOLERANCE,
+            "{gloss}: an elbow {:.1}° past its limits",
+            worst.to_degrees()
+        );
+    }
+    let sample: Vec<SignInput> = ngt_signs().into_iter().step_by(10).collect();
+    let over: Vec<(usize, f32)> = sample
+        .iter()
+        .enumerate()
+        .map(|(i, sign)| {
+            let animation = performer.perform(std::slice::from_ref(sign), &options);
+            (i * 10, worst_elbow_excess(avatar, &animation).to_degrees())
+        })
+        .filter(|(_, excess)| *excess > LIMIT_TOLERANCE.to_degrees())
+        .collect();
+    eprintln!(
+        "elbows past their limits: {} of {} NGT signs: {over:?}",
+        over.len(),
+        sample.len()
+    );
+    // A bridge (the hand part kept on its path) solves the arm afresh and so keeps the
+    // hinge too; a few percent leaves room for the solver's own clamping at the range's end.
+    assert!(
+        over.len() * 50 <= sample.len(),
+        "{} of {} NGT signs take an elbow past its limits: {over:?}",
+        over.len(),
+        sample.len()
+    );
+}

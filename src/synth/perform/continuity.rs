@@ -10,6 +10,8 @@
 
 use std::f32::consts::{PI, TAU};
 
+use glam::Quat;
+
 use crate::synth::arm::{ArmEnvironment, ArmPose, ArmRequest, ArmRig, solve_arm};
 use crate::synth::place::hand_point::{PointRequest, place_hand_point_from};
 
@@ -101,7 +103,7 @@ impl ArmContinuity {
                 let arm = if u >= 1.0 {
                     fresh
                 } else if fade.blending {
-                    blend(&fade.from, &fresh, w)
+                    blend(rig, &fade.from, &fresh, w)
                 } else {
                     let bridged = bridge(rig, environment, request, &fade.from, &fresh, w);
                     let smooth = previous_shown.is_none_or(|before| {
@@ -114,7 +116,7 @@ impl ArmContinuity {
                         bridged
                     } else {
                         fade.blending = true;
-                        blend(&fade.from, &fresh, w)
+                        blend(rig, &fade.from, &fresh, w)
                     }
                 };
                 if u >= 1.0 {
@@ -178,20 +180,40 @@ const BRIDGE_TOLERANCE: f32 = 1e-5;
 /// A bridge may place the hand part this much worse than the fresh solution (m): 1 mm.
 const BRIDGE_SLACK: f32 = 1e-3;
 
-/// `a` turned `w` of the way to `b`, segment by segment (the hand part may leave its target
-/// for the moment).
-fn blend(a: &ArmPose, b: &ArmPose, w: f32) -> ArmPose {
+/// `a` turned `w` of the way to `b`, joint by joint in the arm's own degrees of freedom (the
+/// hand part may leave its target for the moment): the clavicle and the upper arm along their
+/// shortest arcs, the elbow's flexion about the avatar's hinge and the forearm's twist as
+/// scalars, the wrist's own rotation along its shortest arc. Slerping the forearm's world
+/// rotation instead took the elbow off its hinge mid-way (3–45° of abduction the avatar's
+/// limits forbid, NGT KLACHTEN). Positions follow from the rotations.
+fn blend(rig: &ArmRig, a: &ArmPose, b: &ArmPose, w: f32) -> ArmPose {
     let lerp = |x: f32, y: f32| x + (y - x) * w;
+    let clavicle_rotation = a
+        .clavicle_rotation
+        .slerp(b.clavicle_rotation, w)
+        .normalize();
+    let shoulder = rig.sternoclavicular + clavicle_rotation * (rig.shoulder - rig.sternoclavicular);
+    let shoulder_rotation = a
+        .shoulder_rotation
+        .slerp(b.shoulder_rotation, w)
+        .normalize();
+    let elbow_flexion = lerp(a.elbow_flexion, b.elbow_flexion);
+    let pronation = lerp(a.pronation, b.pronation);
+    let flexed = shoulder_rotation * Quat::from_axis_angle(rig.rest.hinge_axis, elbow_flexion);
+    let forearm_rotation = (flexed * rig.hand_rest.twist(pronation)).normalize();
+    let wrist_local = |arm: &ArmPose| arm.forearm_rotation.conjugate() * arm.hand_rotation;
+    let wrist_rotation = wrist_local(a).slerp(wrist_local(b), w);
+    let elbow = shoulder + shoulder_rotation * rig.rest.upper_arm_axis * rig.lengths.upper_arm;
     ArmPose {
-        clavicle_rotation: a.clavicle_rotation.slerp(b.clavicle_rotation, w),
-        shoulder: a.shoulder.lerp(b.shoulder, w),
-        elbow: a.elbow.lerp(b.elbow, w),
-        wrist: a.wrist.lerp(b.wrist, w),
-        shoulder_rotation: a.shoulder_rotation.slerp(b.shoulder_rotation, w),
-        elbow_flexion: lerp(a.elbow_flexion, b.elbow_flexion),
-        forearm_rotation: a.forearm_rotation.slerp(b.forearm_rotation, w),
-        hand_rotation: a.hand_rotation.slerp(b.hand_rotation, w),
-        pronation: lerp(a.pronation, b.pronation),
+        clavicle_rotation,
+        shoulder,
+        elbow,
+        wrist: elbow + flexed * rig.rest.forearm_axis * rig.lengths.forearm,
+        shoulder_rotation,
+        elbow_flexion,
+        forearm_rotation,
+        hand_rotation: (forearm_rotation * wrist_rotation).normalize(),
+        pronation,
         wrist_flexion: lerp(a.wrist_flexion, b.wrist_flexion),
         wrist_deviation: lerp(a.wrist_deviation, b.wrist_deviation),
         swivel: a.swivel + wrap(b.swivel - a.swivel) * w,
@@ -203,4 +225,78 @@ fn blend(a: &ArmPose, b: &ArmPose, w: f32) -> ArmPose {
 
 fn wrap(angle: f32) -> f32 {
     (angle + PI).rem_euclid(TAU) - PI
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::avatar::default_avatar;
+    use crate::synth::Side;
+    use crate::synth::rig::{arm_environment, arm_rig};
+    use glam::Vec3;
+
+    /// Two solutions for one wrist target and hand rotation, elbow down and elbow out: the
+    /// two ends of a branch change.
+    fn two_branches(rig: &ArmRig, environment: &ArmEnvironment) -> (ArmPose, ArmPose) {
+        let free = ArmEnvironment {
+            torso: None,
+            head: None,
+            ..*environment
+        };
+        let request = |swivel: f32| ArmRequest {
+            wrist: Vec3::new(-0.12, 1.3, 0.3),
+            hand_rotation: Some(Quat::from_rotation_x(-1.2) * Quat::from_rotation_y(0.6)),
+            swivel: Some(swivel),
+            use_clavicle: true,
+        };
+        (
+            solve_arm(rig, &free, &request(0.2)),
+            solve_arm(rig, &free, &request(1.6)),
+        )
+    }
+
+    #[test]
+    fn a_blend_starts_and_ends_on_its_two_solutions() {
+        let avatar = default_avatar();
+        let rig = arm_rig(&avatar, Side::Right).unwrap();
+        let (a, b) = two_branches(&rig, &arm_environment(&avatar));
+        for (w, end) in [(0.0, &a), (1.0, &b)] {
+            let arm = blend(&rig, &a, &b, w);
+            for (got, want) in [
+                (arm.shoulder, end.shoulder),
+                (arm.elbow, end.elbow),
+                (arm.wrist, end.wrist),
+            ] {
+                assert!(got.distance(want) < 1e-4, "{got} vs {want} at w = {w}");
+            }
+            for (got, want) in [
+                (arm.forearm_rotation, end.forearm_rotation),
+                (arm.hand_rotation, end.hand_rotation),
+            ] {
+                assert!(got.angle_between(want) < 1e-3, "at w = {w}");
+            }
+        }
+    }
+
+    /// The elbow is a hinge with a twist: blended mid-way it stays within the avatar's elbow
+    /// limits (no abduction). Slerping the forearm's world rotation put it 3–45° past them.
+    #[test]
+    fn a_blended_elbow_stays_a_hinge() {
+        let avatar = default_avatar();
+        let rig = arm_rig(&avatar, Side::Right).unwrap();
+        let (a, b) = two_branches(&rig, &arm_environment(&avatar));
+        let elbow = |arm: &ArmPose| arm.shoulder_rotation.conjugate() * arm.forearm_rotation;
+        let limits = &rig.hand_rest.forearm;
+        assert!(limits.excess(elbow(&a)) < 1e-3 && limits.excess(elbow(&b)) < 1e-3);
+        assert!(a.elbow.distance(b.elbow) > 0.1, "two distinct branches");
+        for step in 1..10 {
+            let arm = blend(&rig, &a, &b, step as f32 / 10.0);
+            assert!(
+                limits.excess(elbow(&arm)) < 1e-3,
+                "{:.1}° past the elbow's limits at w = {}",
+                limits.excess(elbow(&arm)).to_degrees(),
+                step as f32 / 10.0
+            );
+        }
+    }
 }
