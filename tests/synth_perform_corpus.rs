@@ -291,3 +291,48 @@ fn elbows_stay_hinges_through_real_signs() {
         sample.len()
     );
 }
+
+/// Largest turn of the right hand from one frame to the next (rad).
+fn worst_hand_turn(avatar: &Avatar, animation: &Animation) -> (f32, usize) {
+    let hand = avatar.skeleton.joint("r_radiocarpal").unwrap();
+    let turns: Vec<glam::Quat> = animation
+        .frames()
+        .iter()
+        .map(|pose| avatar.skeleton.forward_kinematics(pose).orientations[hand.0])
+        .collect();
+    turns
+        .windows(2)
+        .enumerate()
+        .map(|(i, w)| (w[1].angle_between(w[0]), i))
+        .fold((0.0, 0), |a, b| if b.0 > a.0 { b } else { a })
+}
+
+/// A hand whose point solve switches between held wrist angles turns over a cross-fade, not
+/// at once: at 60 fps NGT TECHNIEK's hand turned 162° from one frame to the next,
+/// VERPLEEGKUNDIGE's 158°, YY-SP's 115°, because the continuity layer bridged only elbow
+/// jumps (now 30°, 47°, 33°; what remains are turns the wanted rotation makes itself or
+/// jumps within a frame of a target moment).
+#[test]
+fn a_hand_does_not_flip_between_frames() {
+    let avatar = &avatars()[0];
+    let mut performer = Performer::new(avatar).unwrap();
+    let options = PerformOptions {
+        fps: 60.0,
+        ..PerformOptions::default()
+    };
+    let dir = PathBuf::from(env!("CARGO_MANIFEST_DIR")).join("tests/corpora/ngt-gestural");
+    for gloss in ["TECHNIEK", "VERPLEEGKUNDIGE", "YY-SP"] {
+        let text = std::fs::read_to_string(dir.join(format!("{gloss}.sigml"))).unwrap();
+        let signs: Vec<SignInput> = gestural(&text)
+            .into_iter()
+            .map(SignInput::unlocated)
+            .collect();
+        let (turn, frame) = worst_hand_turn(avatar, &performer.perform(&signs, &options));
+        assert!(
+            turn < 60f32.to_radians(),
+            "{gloss}: the hand turns {:.0}° between frames {frame} and {}",
+            turn.to_degrees(),
+            frame + 1
+        );
+    }
+}

@@ -23,6 +23,13 @@ pub const CROSSFADE_TIME: f32 = 0.2;
 /// continuous reach except on a branch change (those move it 5–50 cm).
 pub const ELBOW_JUMP: f32 = 0.02;
 
+/// A hand turning this much further than its wanted rotation from one frame to the next
+/// (rad) has jumped to another solution: 10°, more than a notated rotation turns the hand
+/// in a frame at 30 fps (45° in a 0.3 s stroke peaks near 6°), while a point solve switching
+/// between its held wrist angles turns it 20–170° at once, often about a fingertip that
+/// stays put, so that the elbow need not jump.
+pub const HAND_TURN_JUMP: f32 = 10.0 * PI / 180.0;
+
 /// A warm-started placement that misses its point by more than this (m) is tried again from
 /// cold: 1 mm, the touch accuracy the notation's contacts need.
 pub const COLD_RETRY: f32 = 1e-3;
@@ -50,6 +57,8 @@ pub struct ArmContinuity {
     shown: Option<ArmPose>,
     /// A cross-fade in progress.
     fade: Option<Fade>,
+    /// The hand rotation asked for in the previous frame.
+    wanted: Option<Quat>,
 }
 
 impl ArmContinuity {
@@ -85,7 +94,11 @@ impl ArmContinuity {
             let elbow = fresh.elbow.distance(before.elbow);
             let wrist = fresh.wrist.distance(before.wrist);
             let length = CROSSFADE_TIME.min(until_target);
-            if elbow - wrist > ELBOW_JUMP && length > dt {
+            let turn = fresh.hand_rotation.angle_between(before.hand_rotation)
+                - self
+                    .wanted
+                    .map_or(0.0, |w| w.angle_between(request.hand_rotation));
+            if (elbow - wrist > ELBOW_JUMP || turn > HAND_TURN_JUMP) && length > dt {
                 self.fade = Some(Fade {
                     from: *shown,
                     elapsed: 0.0,
@@ -128,6 +141,7 @@ impl ArmContinuity {
         };
         self.fresh = Some(fresh);
         self.shown = Some(shown);
+        self.wanted = Some(request.hand_rotation);
         shown
     }
 }
