@@ -310,8 +310,7 @@ fn worst_hand_turn(avatar: &Avatar, animation: &Animation) -> (f32, usize) {
 /// A hand whose point solve switches between held wrist angles turns over a cross-fade, not
 /// at once: at 60 fps NGT TECHNIEK's hand turned 162° from one frame to the next,
 /// VERPLEEGKUNDIGE's 158°, YY-SP's 115°, because the continuity layer bridged only elbow
-/// jumps (now 30°, 47°, 33°; what remains are turns the wanted rotation makes itself or
-/// jumps within a frame of a target moment).
+/// jumps (now 30°, 47°, 33°; the rest is not yet diagnosed, see docs/synthesis.md §11).
 #[test]
 fn a_hand_does_not_flip_between_frames() {
     let avatar = &avatars()[0];
