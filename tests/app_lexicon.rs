@@ -234,7 +234,11 @@ fn gestural_starter_entries_open_read_only() {
             .query_by_label_contains("1 gestural sign kept as written")
             .is_some()
     );
-    assert!(harness.query_by_label_contains("the sign is empty").is_none());
+    assert!(
+        harness
+            .query_by_label_contains("the sign is empty")
+            .is_none()
+    );
     assert!(
         harness
             .query_by_label_contains("Gestural SiGML has no HamNoSys to check")
