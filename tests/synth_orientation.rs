@@ -6,11 +6,11 @@
 //! shows up, even one the placer's bookkeeping shares — and the elbow and wrist stay within
 //! the avatar's own joint limits.
 
+mod perform_support;
 use glam::Vec3;
-use signloom::avatar::{Avatar, AvatarLibrary, Pose, WorldPose};
-use signloom::notation::names::from_names;
-use signloom::notation::parse;
-use signloom::phonology::{Direction, SignSpec, lower_parsed};
+use perform_support::{avatars, spec};
+use signloom::avatar::{Avatar, Pose, WorldPose};
+use signloom::phonology::Direction;
 use signloom::synth::Side;
 use signloom::synth::place::Placer;
 
@@ -35,26 +35,6 @@ const COMMON: &[(&str, &str)] = &[
     ("l", "d"),
     ("l", "l"),
 ];
-
-fn avatars() -> Vec<Avatar> {
-    let library = AvatarLibrary::standard();
-    ["default", "compact"]
-        .iter()
-        .map(|name| library.load(Some(name)).expect("built-in avatar").1.avatar)
-        .collect()
-}
-
-fn sign(names: &str) -> SignSpec {
-    let text = from_names(names);
-    assert!(
-        text.diagnostics.is_empty(),
-        "{names}: {:?}",
-        text.diagnostics
-    );
-    let parsed = parse(&text.text);
-    assert!(parsed.is_ok(), "{names}: {:?}", parsed.diagnostics);
-    lower_parsed("test", &parsed).0
-}
 
 fn mirrored(letters: &str, side: Side) -> String {
     match side {
@@ -108,7 +88,7 @@ fn common_orientations_in_neutral_space_are_seen_as_notated_on_both_hands() {
                         ""
                     }
                 );
-                let spec = sign(&names);
+                let spec = spec(&names);
                 let manual = spec.manual.as_ref().expect("manual");
                 let resolved = placer.resolve(&avatar, None, &manual.posture, &manual.flags);
                 let hand = resolved

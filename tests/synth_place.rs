@@ -1,34 +1,13 @@
 //! Static postures from real notation: HamNoSys parsed and lowered, resolved on the built-in
 //! avatars, posed, and checked with the avatar's own forward kinematics.
 
+mod perform_support;
 use glam::Vec3;
-use signloom::avatar::{Avatar, AvatarLibrary, Pose, WorldPose};
-use signloom::notation::names::from_names;
-use signloom::notation::parse;
-use signloom::phonology::{SignSpec, lower_parsed};
+use perform_support::{avatars, spec};
+use signloom::avatar::{Avatar, Pose, WorldPose};
+use signloom::phonology::SignSpec;
 use signloom::synth::Side;
 use signloom::synth::place::{HandState, Placer, ResolvedPosture};
-
-fn avatars() -> Vec<Avatar> {
-    let library = AvatarLibrary::standard();
-    ["default", "compact"]
-        .iter()
-        .map(|name| library.load(Some(name)).expect("built-in avatar").1.avatar)
-        .collect()
-}
-
-/// A sign written as HamNoSys symbol names, parsed and lowered.
-fn sign(names: &str) -> SignSpec {
-    let text = from_names(names);
-    assert!(
-        text.diagnostics.is_empty(),
-        "{names}: {:?}",
-        text.diagnostics
-    );
-    let parsed = parse(&text.text);
-    assert!(parsed.is_ok(), "{names}: {:?}", parsed.diagnostics);
-    lower_parsed("test", &parsed).0
-}
 
 fn resolve(avatar: &Avatar, dominant: Side, spec: &SignSpec) -> (Placer, ResolvedPosture) {
     let manual = spec.manual.as_ref().expect("manual part");
@@ -64,7 +43,7 @@ fn touching_the_nose_puts_the_index_fingertip_on_the_nose_on_both_avatars_with_e
             ("", Side::Left, Side::Left),
             ("hamnondominant,", Side::Left, Side::Right),
         ] {
-            let spec = sign(&format!("{prefix}{TOUCH_NOSE}"));
+            let spec = spec(&format!("{prefix}{TOUCH_NOSE}"));
             let (placer, resolved) = resolve(&avatar, dominant, &spec);
             let state = &resolved.dominant;
             assert_eq!(state.side, hand);
@@ -121,7 +100,7 @@ fn reaching_across_the_body_keeps_the_elbow_outside_the_torso() {
                 "cheek_left_at",
             ),
         ] {
-            let (placer, resolved) = resolve(&avatar, Side::Right, &sign(names));
+            let (placer, resolved) = resolve(&avatar, Side::Right, &spec(names));
             let w = world(&avatar, &placer, &resolved);
             let state = &resolved.dominant;
             let goal = avatar.site(site).unwrap().rest_position(&avatar.skeleton);
@@ -161,7 +140,7 @@ fn symmetric_postures_mirror_across_the_midplane() {
             "hamsymmlr,hamfinger2,hamextfingerol,hampalmd,hamchest",
             "hamsymmlr,hamflathand,hamextfingeru,hampalml,hamstomach,hamarmextended",
         ] {
-            let (placer, resolved) = resolve(&avatar, Side::Right, &sign(names));
+            let (placer, resolved) = resolve(&avatar, Side::Right, &spec(names));
             let other = resolved.nondominant.as_ref().expect("two hands");
             let w = world(&avatar, &placer, &resolved);
             let right = part_position(&w, &resolved.dominant);
@@ -196,7 +175,7 @@ fn close_keeps_the_hand_part_a_finger_breadth_off_the_site_and_touch_does_not() 
             ("hamtouch", avatar.distances.touch),
         ] {
             let names = format!("hamfinger2,hamextfingeril,hampalmdr,hamnose,{contact}");
-            let (placer, resolved) = resolve(&avatar, Side::Right, &sign(&names));
+            let (placer, resolved) = resolve(&avatar, Side::Right, &spec(&names));
             let state = &resolved.dominant;
             assert!((state.wanted_distance - wanted).abs() < 1e-6);
             let w = world(&avatar, &placer, &resolved);
@@ -218,7 +197,7 @@ fn close_keeps_the_hand_part_a_finger_breadth_off_the_site_and_touch_does_not() 
 fn a_location_on_the_other_hand_brings_the_fingertip_to_its_posed_palm() {
     for avatar in avatars() {
         for dominant in [Side::Right, Side::Left] {
-            let spec = sign("hamfinger2,hamextfingerd,hampalmd,hampalm,hamtouch");
+            let spec = spec("hamfinger2,hamextfingerd,hampalmd,hampalm,hamtouch");
             let (placer, resolved) = resolve(&avatar, dominant, &spec);
             let base = resolved
                 .nondominant
@@ -252,7 +231,7 @@ fn moving_the_target_step_by_step_moves_the_arm_continuously() {
             TOUCH_NOSE,
             "hamfinger2,hamextfingeru,hampalml,hamchest",
         ] {
-            let (placer, resolved) = resolve(&avatar, Side::Right, &sign(names));
+            let (placer, resolved) = resolve(&avatar, Side::Right, &spec(names));
             let state = &resolved.dominant;
             let mut previous = state.arm;
             // 20 cm across the body in 5 mm steps, as a straight movement sampled per frame.
@@ -284,7 +263,7 @@ fn moving_the_target_step_by_step_moves_the_arm_continuously() {
 fn a_constellation_brings_the_named_parts_of_both_hands_together_in_front_of_the_chest() {
     for avatar in avatars() {
         let names = "hamsymmlr,hamflathand,hamextfingero,hampalml,hamparbegin,hampalm,hamplus,hampalm,hamparend,hamtouch";
-        let (placer, resolved) = resolve(&avatar, Side::Right, &sign(names));
+        let (placer, resolved) = resolve(&avatar, Side::Right, &spec(names));
         let other = resolved.nondominant.as_ref().expect("two hands");
         assert!(
             resolved.dominant.label.contains("palm"),
@@ -325,7 +304,7 @@ fn a_constellation_brings_the_named_parts_of_both_hands_together_in_front_of_the
 fn a_split_location_places_each_hand_at_its_own_site() {
     for avatar in avatars() {
         let names = "hamparbegin,hamfinger2,hamextfingerul,hampalml,hamplus,hamflathand,hamextfingerur,hampalmr,hamparend,hamparbegin,hamchin,hamtouch,hamplus,hamchest,hamtouch,hamparend";
-        let (placer, resolved) = resolve(&avatar, Side::Right, &sign(names));
+        let (placer, resolved) = resolve(&avatar, Side::Right, &spec(names));
         let other = resolved.nondominant.as_ref().expect("two hands");
         let w = world(&avatar, &placer, &resolved);
         for (state, site) in [(&resolved.dominant, "chin"), (other, "chest")] {
@@ -347,10 +326,10 @@ fn a_split_location_places_each_hand_at_its_own_site() {
 fn hold_over_keeps_the_other_hand_and_a_target_without_location_keeps_the_place() {
     let avatar = &avatars()[0];
     let mut placer = Placer::new(avatar, Side::Right).unwrap();
-    let two = sign("hamsymmlr,hamflathand,hamextfingero,hampalml,hamchest");
+    let two = spec("hamsymmlr,hamflathand,hamextfingero,hampalml,hamchest");
     let manual = two.manual.as_ref().unwrap();
     let first = placer.resolve(avatar, None, &manual.posture, &manual.flags);
-    let held = sign("hamnomotion,hamfinger2,hamextfingeril,hampalmdr,hamnose,hamtouch");
+    let held = spec("hamnomotion,hamfinger2,hamextfingeril,hampalmdr,hamnose,hamtouch");
     let manual = held.manual.as_ref().unwrap();
     assert!(manual.flags.holdover);
     let second = placer.resolve(avatar, Some(&first), &manual.posture, &manual.flags);
@@ -376,7 +355,7 @@ fn a_tagged_location_is_found_again_by_its_name() {
     use signloom::phonology::{BodyArmLocation, BodySite, Contact, Location};
     let avatar = &avatars()[0];
     let mut placer = Placer::new(avatar, Side::Right).unwrap();
-    let spec = sign(TOUCH_NOSE);
+    let spec = spec(TOUCH_NOSE);
     let manual = spec.manual.as_ref().unwrap();
     let mut tagged = manual.posture.clone();
     tagged.location = Some(Location::BodyArm(BodyArmLocation {
@@ -423,7 +402,7 @@ fn up_down_and_in_out_symmetry_mirror_the_other_hand_s_directions_too() {
             "d",
         ),
     ] {
-        let spec = sign(names);
+        let spec = spec(names);
         let (_, resolved) = resolve(avatar, Side::Right, &spec);
         let other = resolved.nondominant.as_ref().expect("two hands");
         assert_eq!(

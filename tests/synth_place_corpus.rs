@@ -2,7 +2,9 @@
 //! HamNoSys strings) resolved and posed on both built-in avatars: no panic, no NaN, and a
 //! count of what the placement had to report (`--nocapture` prints the table).
 
-use signloom::avatar::{Avatar, AvatarLibrary, Pose};
+mod perform_support;
+use perform_support::avatars;
+use signloom::avatar::{Avatar, Pose};
 use signloom::notation::parse;
 use signloom::phonology::{Manual, SignSpec, lower_parsed};
 use signloom::sigml::gestural::read_sign;
@@ -156,14 +158,6 @@ fn run(name: &str, signs: &[SignSpec], avatars: &[Avatar]) -> usize {
         );
     }
     resolved_count
-}
-
-fn avatars() -> Vec<Avatar> {
-    let library = AvatarLibrary::standard();
-    ["default", "compact"]
-        .iter()
-        .map(|name| library.load(Some(name)).expect("built-in avatar").1.avatar)
-        .collect()
 }
 
 #[test]

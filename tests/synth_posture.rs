@@ -1,22 +1,16 @@
 //! Postures on the real avatars: the kernels fed from the avatar model, checked with the
 //! avatar's own forward kinematics and body geometry.
 
+mod perform_support;
 use glam::{Quat, Vec3};
-use signloom::avatar::{Avatar, AvatarLibrary, Pose};
+use perform_support::avatars;
+use signloom::avatar::{Avatar, Pose};
 use signloom::phonology::Handshape as BaseForm;
 use signloom::synth::Side;
 use signloom::synth::handshape::{HandshapeSpec, solve_handshape};
 use signloom::synth::place::hand_point::place_hand_point;
 use signloom::synth::place::posture::{fingertip, write_arm};
 use signloom::synth::rig::{arm_environment, arm_rig, hand_geometry};
-
-fn avatars() -> Vec<Avatar> {
-    let library = AvatarLibrary::standard();
-    ["default", "compact"]
-        .iter()
-        .map(|name| library.load(Some(name)).expect("built-in avatar").1.avatar)
-        .collect()
-}
 
 /// Pose `side`'s index finger (finger2 handshape) so its tip is on `site`, fingers pointing up
 /// and palm facing the body's midline, then return the pose and the fingertip's distance from

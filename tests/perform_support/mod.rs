@@ -91,6 +91,11 @@ pub fn hamnosys(names: &str) -> signloom::synth::perform::SignInput {
     signloom::synth::perform::SignInput { spec, spans }
 }
 
+/// A sign from HamNoSys symbol names, lowered to its `SignSpec` alone (for the placer).
+pub fn spec(names: &str) -> SignSpec {
+    hamnosys(names).spec
+}
+
 /// Options without ambient motion (exact positions).
 pub fn still() -> signloom::synth::perform::PerformOptions {
     signloom::synth::perform::PerformOptions {
