@@ -59,6 +59,33 @@ fn palette_clicks_insert_glyphs_at_the_caret() {
 }
 
 #[test]
+fn an_empty_sign_gets_a_hint_not_an_error_until_a_symbol_is_wrong() {
+    let mut harness = editor(Session::new());
+    assert!(harness.query_by_label_contains("· empty").is_some());
+    assert!(
+        harness
+            .query_by_label_contains("The sign is empty: click a symbol in the palette")
+            .is_some()
+    );
+    assert!(harness.query_by_label_contains("1 error").is_none());
+    // One symbol that cannot stand alone: now the parser's error is the transcriber's.
+    click(&mut harness, "hampalml");
+    let doc = harness.state().session().current();
+    let errors = doc.analysis().count(Severity::Error);
+    assert_eq!((doc.len(), errors > 0), (1, true));
+    let status = format!("1 symbol · {errors} error");
+    assert!(
+        harness.query_by_label_contains(&status).is_some(),
+        "{status}"
+    );
+    assert!(
+        harness
+            .query_by_label_contains("The sign is empty: click")
+            .is_none()
+    );
+}
+
+#[test]
 fn a_diagnostic_appears_at_its_symbol_and_clears_when_fixed() {
     let mut harness = editor(Session::new());
     click(&mut harness, "hamflathand");

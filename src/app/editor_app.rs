@@ -467,6 +467,14 @@ impl EditorApp {
 
     fn sign_counts(&self, ui: &mut egui::Ui) {
         let doc = self.session.current();
+        if doc.is_empty() {
+            ui.label(format!(
+                "sign {} of {} · empty",
+                self.session.current_index() + 1,
+                self.session.signs().len()
+            ));
+            return;
+        }
         let errors = doc.analysis().count(Severity::Error);
         let warnings = doc.analysis().count(Severity::Warning);
         ui.label(format!(
@@ -570,6 +578,15 @@ impl EditorApp {
             return;
         }
         let doc = self.session.current();
+        // An empty sign is where every sign starts, not a mistake: it gets a hint, not an error
+        // (the parser's "the sign is empty" stays an error for `signloom check` and saving).
+        if doc.is_empty()
+            && self.paste_problems.is_empty()
+            && self.session.read_problems().is_empty()
+        {
+            ui.weak(EMPTY_SIGN_HINT);
+            return;
+        }
         let clicked = panels::problems::show(
             ui,
             &doc.analysis().parsed().diagnostics,
@@ -632,6 +649,10 @@ fn counted(count: usize, noun: &str) -> String {
         format!("{count} {noun}s")
     }
 }
+
+/// What the problems panel says while the current sign has no symbols yet.
+const EMPTY_SIGN_HINT: &str =
+    "The sign is empty: click a symbol in the palette, or type its name (flat, extfingeru, …).";
 
 /// The gloss field's id.
 fn gloss_id() -> Id {

@@ -40,7 +40,9 @@ pub fn show(ui: &mut Ui, session: &Session) -> Option<SignsAction> {
                 let response = ui
                     .horizontal(|ui| {
                         let label = ui.selectable_label(selected, format!("{gloss}{marker}"));
-                        if errors > 0 {
+                        if sign.is_empty() {
+                            ui.weak("empty");
+                        } else if errors > 0 {
                             let noun = if errors == 1 { "error" } else { "errors" };
                             ui.colored_label(super::ERROR_COLOR, format!("{errors} {noun}"));
                         }
