@@ -185,28 +185,37 @@ fn thumb_positions_move_the_thumb_tip() {
     assert!(opposed.x > out.x && opposed.x > alongside.x);
 }
 
-#[test]
-fn every_combination_is_finite_mirrored_and_within_finger_limits() {
-    let g = HandGeometry::hanim_default();
-    let thumbs = [
+/// Every thumb position the combination tests try: none, the named ones, and a fractional
+/// code as the NGT lexicon writes them.
+fn thumb_positions() -> [Option<ThumbCode>; 7] {
+    [
         None,
         Some(OUT),
         Some(ACROSS),
         Some(OPPOSED),
         Some(HALF_OUT),
-        // A fractional code as the NGT lexicon writes them.
+        Some(ALONGSIDE),
         Some(ThumbCode::parse("1.53", &[]).unwrap()),
-    ];
-    let bends = [
-        None,
-        Some("bent"),
-        Some("round"),
-        Some("hooked"),
-        Some("dblbent"),
-        Some("dblhooked"),
-        Some("halfbent"),
-        Some("0.50.50.5"),
-    ];
+    ]
+}
+
+/// Every bending the combination tests try, by gestural name, and a per-joint code.
+const BENDINGS: [Option<&str>; 8] = [
+    None,
+    Some("bent"),
+    Some("round"),
+    Some("hooked"),
+    Some("dblbent"),
+    Some("dblhooked"),
+    Some("halfbent"),
+    Some("0.50.50.5"),
+];
+
+#[test]
+fn every_combination_is_finite_mirrored_and_within_finger_limits() {
+    let g = HandGeometry::hanim_default();
+    let thumbs = thumb_positions();
+    let bends = BENDINGS;
     let mut count = 0;
     for base in BASE_FORMS {
         for thumb in thumbs {
@@ -235,7 +244,7 @@ fn every_combination_is_finite_mirrored_and_within_finger_limits() {
             }
         }
     }
-    assert_eq!(count, 12 * 6 * 8);
+    assert_eq!(count, 12 * 7 * 8);
 }
 
 #[test]
@@ -262,22 +271,8 @@ fn every_combination_stays_within_the_avatars_joint_limits() {
     // 1°: a table rounded to whole degrees; the metrics warn from 2°.
     let tolerance = 1f32.to_radians();
     let library = AvatarLibrary::standard();
-    let thumbs = [
-        None,
-        Some(OUT),
-        Some(ACROSS),
-        Some(OPPOSED),
-        Some(HALF_OUT),
-        Some(ALONGSIDE),
-    ];
-    let bends = [
-        None,
-        Some("bent"),
-        Some("round"),
-        Some("hooked"),
-        Some("dblbent"),
-        Some("halfbent"),
-    ];
+    let thumbs = thumb_positions();
+    let bends = BENDINGS;
     let mut worst = (0.0f32, String::new());
     for name in ["default", "compact"] {
         let avatar = library.load(Some(name)).expect("built-in avatar").1.avatar;

@@ -256,13 +256,8 @@ fn elbows_stay_hinges_through_real_signs() {
         fps: 60.0,
         ..PerformOptions::default()
     };
-    let dir = PathBuf::from(env!("CARGO_MANIFEST_DIR")).join("tests/corpora/ngt-gestural");
     for gloss in ["BELEEFD", "CIJFER"] {
-        let text = std::fs::read_to_string(dir.join(format!("{gloss}.sigml"))).unwrap();
-        let signs: Vec<SignInput> = gestural(&text)
-            .into_iter()
-            .map(SignInput::unlocated)
-            .collect();
+        let signs = ngt(gloss);
         let worst = worst_elbow_excess(avatar, &performer.perform(&signs, &options));
         assert!(
             worst <= LIMIT_TOLERANCE,
@@ -322,13 +317,8 @@ fn a_hand_does_not_flip_between_frames() {
         fps: 60.0,
         ..PerformOptions::default()
     };
-    let dir = PathBuf::from(env!("CARGO_MANIFEST_DIR")).join("tests/corpora/ngt-gestural");
     for gloss in ["TECHNIEK", "VERPLEEGKUNDIGE", "YY-SP"] {
-        let text = std::fs::read_to_string(dir.join(format!("{gloss}.sigml"))).unwrap();
-        let signs: Vec<SignInput> = gestural(&text)
-            .into_iter()
-            .map(SignInput::unlocated)
-            .collect();
+        let signs = ngt(gloss);
         let (turn, frame) = worst_hand_turn(avatar, &performer.perform(&signs, &options));
         assert!(
             turn < 60f32.to_radians(),

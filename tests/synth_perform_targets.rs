@@ -84,13 +84,6 @@ fn autobus_fist_sits_beside_the_stomach_not_out_in_front() {
     }
 }
 
-fn ngt(gloss: &str) -> Vec<SignInput> {
-    gestural(&corpus(&format!("ngt-gestural/{gloss}.sigml")))
-        .into_iter()
-        .map(SignInput::unlocated)
-        .collect()
-}
-
 /// HearAI "matka": a one-handed sign, close to the lips, a small fast movement out ending in
 /// `hamtouch`, repeated. The bare contact has no other hand to meet: the hand touches its
 /// own place again. Read as a two-hand constellation, it brought the idle left hand up to

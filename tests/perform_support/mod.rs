@@ -91,6 +91,18 @@ pub fn hamnosys(names: &str) -> signloom::synth::perform::SignInput {
     signloom::synth::perform::SignInput { spec, spans }
 }
 
+/// The signs of the NGT corpus file for `gloss` (tests/corpora/ngt-gestural/GLOSS.sigml).
+pub fn ngt(gloss: &str) -> Vec<signloom::synth::perform::SignInput> {
+    let path = std::path::PathBuf::from(env!("CARGO_MANIFEST_DIR"))
+        .join("tests/corpora/ngt-gestural")
+        .join(format!("{gloss}.sigml"));
+    let text = std::fs::read_to_string(&path).expect("NGT corpus file");
+    gestural(&text)
+        .into_iter()
+        .map(signloom::synth::perform::SignInput::unlocated)
+        .collect()
+}
+
 /// A sign from HamNoSys symbol names, lowered to its `SignSpec` alone (for the placer).
 pub fn spec(names: &str) -> SignSpec {
     hamnosys(names).spec
