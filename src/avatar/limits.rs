@@ -254,7 +254,11 @@ impl JointLimits {
         if self.free {
             return 0.0;
         }
-        let c = self.components(rotation);
+        self.excess_of(self.components(rotation))
+    }
+
+    /// [`JointLimits::excess`] of a rotation already split into its components.
+    fn excess_of(&self, c: Components) -> f32 {
         let twist_excess = self.twist.excess(c.twist);
         let swing_excess = match self.swing_scale(c) {
             Some(scale) => (c.flexion.hypot(c.abduction)) * (1.0 - scale),
@@ -269,10 +273,13 @@ impl JointLimits {
     /// The nearest rotation within the limits (twist clamped, swing pulled radially back to
     /// the cone's edge). Rotations already inside are returned unchanged.
     pub fn clamp(&self, rotation: Quat) -> Quat {
-        if self.free || self.excess(rotation) == 0.0 {
+        if self.free {
             return rotation;
         }
         let c = self.components(rotation);
+        if self.excess_of(c) == 0.0 {
+            return rotation;
+        }
         let twist = c.twist.clamp(self.twist.min, self.twist.max);
         let (flexion, abduction) = match self.swing_scale(c) {
             Some(scale) => (c.flexion * scale, c.abduction * scale),

@@ -6,7 +6,7 @@
 use glam::Vec3;
 
 use super::limits::ShoulderAngles;
-use super::two_bone::{BodyAxes, ElbowCircle, RestArm, solve_on_circle};
+use super::two_bone::{BodyAxes, ElbowCircle, RestArm, SwivelFamily};
 use crate::metrics::Capsule;
 use crate::synth::Side;
 
@@ -88,7 +88,7 @@ pub fn preferred_swivel(
 /// into the clearance zones plus shoulder limit excess (metres and radians added; both are
 /// only compared with 0 or with each other for the same arm).
 fn violation(
-    circle: &ElbowCircle,
+    family: &SwivelFamily,
     shoulder: Vec3,
     rest: &RestArm,
     psi: f32,
@@ -96,7 +96,7 @@ fn violation(
     body: &BodyAxes,
     limits: &SwivelConstraints,
 ) -> f32 {
-    let solution = solve_on_circle(circle, shoulder, rest, psi);
+    let solution = family.at(psi);
     let elbow = solution.elbow;
     let wrist = elbow + solution.forearm_rotation * limits.forearm;
     let mut v = 0.0;
@@ -137,7 +137,8 @@ pub fn choose_swivel(
     body: &BodyAxes,
     limits: &SwivelConstraints,
 ) -> SwivelChoice {
-    let bad = |psi: f32| violation(circle, shoulder, rest, psi, side, body, limits);
+    let family = SwivelFamily::new(circle, shoulder, rest);
+    let bad = |psi: f32| violation(&family, shoulder, rest, psi, side, body, limits);
     if bad(preferred) == 0.0 {
         return SwivelChoice {
             swivel: preferred,

@@ -153,6 +153,12 @@ impl RestArm {
         let c0 = u0.dot(h) * h.dot(f);
         let a = u0.dot(f) - c0;
         let b = u0.dot(h.cross(f));
+        let reach = |t: f32| {
+            let (sin, cos) = t.sin_cos();
+            (l1 * l1 + l2 * l2 + 2.0 * l1 * l2 * (c0 + a * cos + b * sin))
+                .max(0.0)
+                .sqrt()
+        };
         let k = (d * d - l1 * l1 - l2 * l2) / (2.0 * l1 * l2).max(1e-9) - c0;
         let r = a.hypot(b).max(1e-9);
         let phase = b.atan2(a);
@@ -161,16 +167,24 @@ impl RestArm {
             let turns = ((lo + hi) * 0.5 - t) / std::f32::consts::TAU;
             t + turns.round() * std::f32::consts::TAU
         };
-        let mut candidates = vec![lo, hi, near_range(phase), near_range(phase + PI)];
-        if (k / r).abs() <= 1.0 {
-            let spread = (k / r).acos();
-            candidates.push(near_range(phase + spread));
-            candidates.push(near_range(phase - spread));
-        }
-        candidates
-            .into_iter()
+        // The range's ends, the extremes of the sinusoid and, when d is attainable, the two
+        // roots (no allocation: this runs for every swivel sample of every frame).
+        let spread = (k / r).clamp(-1.0, 1.0).acos();
+        let has_roots = (k / r).abs() <= 1.0;
+        let candidates = [
+            lo,
+            hi,
+            near_range(phase),
+            near_range(phase + PI),
+            near_range(phase + spread),
+            near_range(phase - spread),
+        ];
+        let count = if has_roots { 6 } else { 4 };
+        candidates[..count]
+            .iter()
+            .copied()
             .filter(|t| (lo..=hi).contains(t))
-            .map(|t| ((self.reach_at(lengths, t) - d).abs(), (t - hint).abs(), t))
+            .map(|t| ((reach(t) - d).abs(), (t - hint).abs(), t))
             .min_by(|x, y| {
                 // Exact roots first (within 0.01 mm), then the one nearest the hint.
                 let (exact_x, exact_y) = (x.0 < 1e-5, y.0 < 1e-5);
@@ -322,6 +336,50 @@ pub fn solve_on_circle(
     }
 }
 
+/// An arm solved once on its elbow circle, from which the solution at any swivel angle is
+/// one rotation away: swivelling turns the whole arm rigidly about the shoulder–wrist axis
+/// (shoulder and wrist stay put), so the swivel search costs a quaternion per sample instead
+/// of a frame-to-frame rotation fit.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct SwivelFamily {
+    base: TwoBoneSolution,
+    shoulder: Vec3,
+    axis: Vec3,
+    /// +ψ turns the elbow from `u` towards `v` = `axis × u · side`: about `axis` by
+    /// `sign · ψ`.
+    sign: f32,
+}
+
+impl SwivelFamily {
+    /// The family of arms on `circle` (the solution at ψ = 0 computed here).
+    pub fn new(circle: &ElbowCircle, shoulder: Vec3, rest: &RestArm) -> Self {
+        let sign = if circle.axis.cross(circle.u).dot(circle.v) < 0.0 {
+            -1.0
+        } else {
+            1.0
+        };
+        SwivelFamily {
+            base: solve_on_circle(circle, shoulder, rest, 0.0),
+            shoulder,
+            axis: circle.axis,
+            sign,
+        }
+    }
+
+    /// The arm at swivel angle `psi` (as [`solve_on_circle`] would solve it).
+    pub fn at(&self, psi: f32) -> TwoBoneSolution {
+        let turn = Quat::from_axis_angle(self.axis, self.sign * psi);
+        let base = &self.base;
+        TwoBoneSolution {
+            elbow: self.shoulder + turn * (base.elbow - self.shoulder),
+            shoulder_rotation: (turn * base.shoulder_rotation).normalize(),
+            forearm_rotation: (turn * base.forearm_rotation).normalize(),
+            hinge: turn * base.hinge,
+            ..*base
+        }
+    }
+}
+
 /// The rotation taking the first bone `a0` onto the direction of `a1` and the plane of
 /// (`a0`, `b0`) onto that of (`a1`, `b1`), keeping the side of each plane its `normal`
 /// (used when the two bones are in line) points to.
@@ -349,4 +407,68 @@ pub fn solve_two_bone(
 ) -> TwoBoneSolution {
     let circle = ElbowCircle::new(shoulder, lengths, rest, target, side, body);
     solve_on_circle(&circle, shoulder, rest, psi)
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    /// The H-Anim default right arm, slightly bent at rest as real avatars are.
+    fn rest_arm() -> (Vec3, ArmLengths, RestArm) {
+        let shoulder = Vec3::new(-0.1907, 1.4407, -0.0325);
+        let elbow = Vec3::new(-0.1949, 1.1388, -0.0620);
+        let wrist = Vec3::new(-0.1959, 0.8694, -0.0521);
+        let lengths = ArmLengths {
+            upper_arm: shoulder.distance(elbow),
+            forearm: elbow.distance(wrist),
+        };
+        let rest = RestArm::from_joint_centres(shoulder, elbow, wrist, &BodyAxes::REST);
+        (shoulder, lengths, rest)
+    }
+
+    #[test]
+    fn the_flexion_found_gives_the_asked_reach() {
+        let (_, lengths, rest) = rest_arm();
+        let (near, far) = (rest.min_reach(lengths), rest.max_reach(lengths));
+        for k in 0..=20 {
+            let d = near + (far - near) * k as f32 / 20.0;
+            let theta = rest.flexion_for(lengths, d, 0.0);
+            assert!((ELBOW_FLEXION.min..=ELBOW_FLEXION.max).contains(&theta));
+            assert!(
+                (rest.reach_at(lengths, theta) - d).abs() < 1e-5,
+                "d = {d}: θ = {theta} reaches {}",
+                rest.reach_at(lengths, theta)
+            );
+        }
+        // Beyond reach: the nearest end of the range.
+        let theta = rest.flexion_for(lengths, far + 0.2, 1.0);
+        assert!((theta - ELBOW_FLEXION.min).abs() < 1e-3, "{theta}");
+    }
+
+    #[test]
+    fn a_swivel_family_solves_like_the_circle_on_both_sides() {
+        let (shoulder, lengths, rest) = rest_arm();
+        for side in [Side::Right, Side::Left] {
+            for target in [
+                Vec3::new(-0.15, 1.25, 0.30),
+                Vec3::new(0.17, 1.40, 0.16),
+                Vec3::new(-0.25, 1.75, 0.10),
+            ] {
+                let circle =
+                    ElbowCircle::new(shoulder, lengths, &rest, target, side, &BodyAxes::REST);
+                let family = SwivelFamily::new(&circle, shoulder, &rest);
+                for degrees in [-150.0f32, -60.0, 0.0, 15.0, 65.0, 120.0] {
+                    let psi = degrees.to_radians();
+                    let (a, b) = (
+                        family.at(psi),
+                        solve_on_circle(&circle, shoulder, &rest, psi),
+                    );
+                    assert!(a.elbow.distance(b.elbow) < 1e-5, "{side:?} {degrees}°");
+                    assert!(a.shoulder_rotation.angle_between(b.shoulder_rotation) < 1e-3);
+                    assert!(a.forearm_rotation.angle_between(b.forearm_rotation) < 1e-3);
+                    assert!(a.hinge.distance(b.hinge) < 1e-5);
+                }
+            }
+        }
+    }
 }

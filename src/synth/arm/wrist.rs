@@ -118,16 +118,21 @@ pub fn split_hand_rotation(forearm: Quat, wanted_hand: Quat, rest: &HandRestAxes
     // When the wrist had to be clamped, the forearm can make up part of the difference:
     // alternately the twist nearest what the clamped wrist leaves (the swing–twist twist of
     // local · wrist⁻¹ is the closest rotation about e) and the wrist for that twist.
+    let error = |p: f32, w: Quat| (rest.twist(p) * w).angle_between(local);
+    let mut current = error(pronation, wrist_rotation);
     for _ in 0..SPLIT_ROUNDS {
+        if current < 1e-6 {
+            break;
+        }
         let leftover = local * wrist_rotation.conjugate();
         let (_, better) = swing_twist(leftover, e);
         let better = better.clamp(range.min, range.max);
         let wrist = rest.wrist.clamp(rest.twist(better).conjugate() * local);
-        let error = |p: f32, w: Quat| (rest.twist(p) * w).angle_between(local);
-        if error(better, wrist) + 1e-6 >= error(pronation, wrist_rotation) {
+        let candidate = error(better, wrist);
+        if candidate + 1e-6 >= current {
             break;
         }
-        (pronation, wrist_rotation) = (better, wrist);
+        (pronation, wrist_rotation, current) = (better, wrist, candidate);
     }
     let twist_rotation = rest.twist(pronation);
     let components = rest.wrist.components(wrist_rotation);
