@@ -44,6 +44,12 @@ impl PinnedPart {
         }
     }
 
+    /// Whether `self` and `other` pin the same point of the hand: equal, or both one part
+    /// at any weight (a hand holding still keeps blending between a part and itself).
+    pub fn pins_same(&self, other: &PinnedPart) -> bool {
+        self == other || (self.from == self.to && other.from == other.to && self.to == other.to)
+    }
+
     /// The part a following movement starts from.
     pub fn current(&self) -> HandPart {
         if self.weight >= 0.5 {

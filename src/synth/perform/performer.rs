@@ -303,7 +303,7 @@ const STILL: f32 = 1e-6;
 
 /// Whether a hand's state is the same as last frame's.
 fn unchanged(before: &HandRef, now: &HandRef) -> bool {
-    before.part == now.part
+    before.part.pins_same(&now.part)
         && (before.swivel_offset - now.swivel_offset).abs() < STILL
         && before.wrist.distance(now.wrist) < STILL
         && (before.rotation.abs_diff_eq(now.rotation, STILL)
