@@ -4,7 +4,7 @@ use glam::{Quat, Vec3};
 
 use super::girdle::clavicle_help;
 use super::swivel::{SwivelConstraints, choose_swivel, preferred_swivel};
-use super::two_bone::{ArmLengths, BodyAxes, ElbowCircle, RestArm, solve_on_circle};
+use super::two_bone::{ArmLengths, BodyAxes, ElbowCircle, RestArm};
 use super::wrist::{HandRestAxes, split_hand_rotation};
 use crate::metrics::Capsule;
 use crate::synth::Side;
@@ -164,7 +164,7 @@ pub fn solve_arm(rig: &ArmRig, environment: &ArmEnvironment, request: &ArmReques
         &rig.body,
         &constraints,
     );
-    let arm = solve_on_circle(&circle, shoulder, &rig.rest, choice.swivel);
+    let arm = choice.arm;
     let wanted = request.hand_rotation.unwrap_or(arm.forearm_rotation);
     let split = split_hand_rotation(arm.forearm_rotation, wanted, &rig.hand_rest);
     ArmPose {

@@ -6,7 +6,7 @@
 use glam::Vec3;
 
 use super::limits::ShoulderAngles;
-use super::two_bone::{BodyAxes, ElbowCircle, RestArm, SwivelFamily};
+use super::two_bone::{BodyAxes, ElbowCircle, RestArm, SwivelFamily, TwoBoneSolution};
 use crate::metrics::Capsule;
 use crate::synth::Side;
 
@@ -61,6 +61,8 @@ pub struct SwivelChoice {
     pub preferred: f32,
     /// True when no angle satisfied every constraint; `swivel` then has the least violation.
     pub infeasible: bool,
+    /// The arm solved at `swivel` (as `solve_on_circle` solves it).
+    pub arm: TwoBoneSolution,
 }
 
 /// The heuristic ψ (before constraints) for a wrist target: relaxed + crossing + raise.
@@ -144,6 +146,7 @@ pub fn choose_swivel(
             swivel: preferred,
             preferred,
             infeasible: false,
+            arm: family.at(preferred),
         };
     }
     let steps = (SEARCH_SPAN / SEARCH_STEP) as usize;
@@ -167,6 +170,7 @@ pub fn choose_swivel(
                     swivel: ok,
                     preferred,
                     infeasible: false,
+                    arm: family.at(ok),
                 };
             }
             if b < least.0 {
@@ -178,6 +182,7 @@ pub fn choose_swivel(
         swivel: least.1,
         preferred,
         infeasible: true,
+        arm: family.at(least.1),
     }
 }
 
