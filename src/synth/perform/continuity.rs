@@ -30,10 +30,6 @@ pub const ELBOW_JUMP: f32 = 0.02;
 /// stays put, so that the elbow need not jump.
 pub const HAND_TURN_JUMP: f32 = 10.0 * PI / 180.0;
 
-/// A warm-started placement that misses its point by more than this (m) is tried again from
-/// cold: 1 mm, the touch accuracy the notation's contacts need.
-pub const COLD_RETRY: f32 = 1e-3;
-
 /// A move from one arm solution to another.
 #[derive(Clone, Debug, PartialEq)]
 struct Fade {
@@ -81,15 +77,7 @@ impl ArmContinuity {
         let miss = |arm: &ArmPose| {
             (arm.wrist + arm.hand_rotation * request.hand_point).distance(request.target)
         };
-        let mut fresh = place_hand_point_from(rig, environment, request, None);
-        if self.fresh.is_some() && miss(&fresh) > COLD_RETRY {
-            // The warm start can settle on held wrist angles that no longer place the point;
-            // a cold solve may.
-            let cold = place_hand_point_from(rig, environment, request, None);
-            if miss(&cold) < miss(&fresh) {
-                fresh = cold;
-            }
-        }
+        let fresh = place_hand_point_from(rig, environment, request, None);
         if let (Some(before), Some(shown)) = (&self.fresh, &self.shown) {
             let elbow = fresh.elbow.distance(before.elbow);
             let wrist = fresh.wrist.distance(before.wrist);
