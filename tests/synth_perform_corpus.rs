@@ -290,9 +290,10 @@ fn elbows_stay_hinges_through_real_signs() {
     );
 }
 
-/// Largest turn of the right hand from one frame to the next (rad).
-fn worst_hand_turn(avatar: &Avatar, animation: &Animation) -> (f32, usize) {
-    let hand = avatar.skeleton.joint("r_radiocarpal").unwrap();
+/// Largest turn of a hand (its wrist joint `name`) from one frame to the next (rad), and
+/// the frame it starts from.
+fn worst_turn(avatar: &Avatar, animation: &Animation, name: &str) -> (f32, usize) {
+    let hand = avatar.skeleton.joint(name).unwrap();
     let turns: Vec<glam::Quat> = animation
         .frames()
         .iter()
@@ -305,10 +306,15 @@ fn worst_hand_turn(avatar: &Avatar, animation: &Animation) -> (f32, usize) {
         .fold((0.0, 0), |a, b| if b.0 > a.0 { b } else { a })
 }
 
+/// Largest turn of the right hand from one frame to the next (rad).
+fn worst_hand_turn(avatar: &Avatar, animation: &Animation) -> (f32, usize) {
+    worst_turn(avatar, animation, "r_radiocarpal")
+}
+
 /// A hand whose point solve switches between held wrist angles turns over a cross-fade, not
 /// at once: at 60 fps NGT TECHNIEK's hand turned 162° from one frame to the next,
 /// VERPLEEGKUNDIGE's 158°, YY-SP's 115°, because the continuity layer bridged only elbow
-/// jumps (now 30°, 47°, 33°; the rest is not yet diagnosed, see docs/synthesis.md §11).
+/// jumps (then 30°, 47°, 33°; now 30°, 43°, 38°, bounded at 45°).
 #[test]
 fn a_hand_does_not_flip_between_frames() {
     let avatar = &avatars()[0];
@@ -320,11 +326,65 @@ fn a_hand_does_not_flip_between_frames() {
     for gloss in ["TECHNIEK", "VERPLEEGKUNDIGE", "YY-SP"] {
         let signs = ngt(gloss);
         let (turn, frame) = worst_hand_turn(avatar, &performer.perform(&signs, &options));
+        eprintln!(
+            "{gloss}: worst turn {:.0}° at frame {frame}",
+            turn.to_degrees()
+        );
         assert!(
-            turn < 60f32.to_radians(),
+            turn < 45f32.to_radians(),
             "{gloss}: the hand turns {:.0}° between frames {frame} and {}",
             turn.to_degrees(),
             frame + 1
         );
     }
+}
+
+/// Every fifth NGT sign at 60 fps: how many turn a hand more than 20° from one frame to the
+/// next, and the worst turn. Before the cross-fade kept its far ends' quaternion signs,
+/// checked a bridge's hand turn and blended on from the arm last shown, 112 of the 441 signs
+/// turned a hand more than 20° in a frame (97 the right hand), up to 177° (NGT
+/// VERJAARDAGSFEEST half-way through a bridge, BROODTROMMEL 174°, UITBLAZEN 167°); now 96,
+/// up to 126° (BELEEFD). What remains is mostly cross-fades that must end at a target moment
+/// a few frames away (docs/synthesis.md §11).
+#[test]
+fn hands_turn_continuously_through_real_signs() {
+    let avatar = &avatars()[0];
+    let mut performer = Performer::new(avatar).unwrap();
+    let options = PerformOptions {
+        fps: 60.0,
+        ..PerformOptions::default()
+    };
+    let sample: Vec<SignInput> = ngt_signs().into_iter().step_by(5).collect();
+    let mut turns: Vec<(f32, String)> = sample
+        .iter()
+        .map(|sign| {
+            let animation = performer.perform(std::slice::from_ref(sign), &options);
+            let turn = ["r_radiocarpal", "l_radiocarpal"]
+                .map(|hand| worst_turn(avatar, &animation, hand).0)
+                .into_iter()
+                .fold(0.0, f32::max);
+            (turn.to_degrees(), sign.spec.gloss.clone())
+        })
+        .collect();
+    turns.sort_by(|a, b| b.0.total_cmp(&a.0));
+    let over = turns.iter().filter(|(turn, _)| *turn > 20.0).count();
+    eprintln!(
+        "{over} of {} NGT signs turn a hand more than 20° in one frame; worst (°, sign): {:?}",
+        turns.len(),
+        &turns[..8.min(turns.len())]
+    );
+    // The bounds are the measured figures with a little room for changes elsewhere in the
+    // placement: they keep the count and the worst turn from growing back.
+    assert!(
+        over <= 100,
+        "{over} of {} NGT signs turn a hand more than 20° in one frame: {:?}",
+        turns.len(),
+        &turns[..8.min(turns.len())]
+    );
+    assert!(
+        turns[0].0 < 130.0,
+        "a hand turns {:.0}° in one frame ({})",
+        turns[0].0,
+        turns[0].1
+    );
 }

@@ -42,6 +42,60 @@ struct Fade {
     /// Once a bridge was not smooth, the rest of the move blends (switching back and forth
     /// between the two would itself jerk).
     blending: bool,
+    /// The far ends' signs, kept from frame to frame.
+    ends: Ends,
+    /// The hand rotation the last bridge asked for.
+    asked: Option<Quat>,
+}
+
+/// The far end of each rotation a cross-fade interpolates, as last used: a rotation is a
+/// quaternion up to sign, and the shortest arc from the start flips its direction when the
+/// two are about half a turn apart, so a fresh solution moving a little could throw the
+/// fade's mid-point across to the other side (NGT VERJAARDAGSFEEST's hand turned 177° in one
+/// frame half-way through a bridge). Each frame's far end is taken with the sign nearest
+/// the previous frame's, so the arc moves with it.
+#[derive(Clone, Copy, Debug, Default, PartialEq)]
+struct Ends {
+    clavicle: Option<Quat>,
+    shoulder: Option<Quat>,
+    wrist: Option<Quat>,
+    hand: Option<Quat>,
+    /// The swivel's change (radians), likewise kept within half a turn of the last one.
+    swivel: Option<f32>,
+}
+
+impl Ends {
+    /// `to` with the sign of the far end last used in `slot` (or, the first time, of the
+    /// shortest arc from `from`); recorded as the new far end.
+    fn rotation(slot: &mut Option<Quat>, from: Quat, to: Quat) -> Quat {
+        let reference = slot.unwrap_or(from);
+        let to = if reference.dot(to) < 0.0 { -to } else { to };
+        *slot = Some(to);
+        to
+    }
+
+    /// The swivel change from `from` to `to` nearest the last one used (the shortest the
+    /// first time).
+    fn swivel(&mut self, from: f32, to: f32) -> f32 {
+        let shortest = wrap(to - from);
+        let delta = self
+            .swivel
+            .map_or(shortest, |last| last + wrap(shortest - last));
+        self.swivel = Some(delta);
+        delta
+    }
+}
+
+/// The great-circle arc from `a` to `b` as signed, `w` of the way (glam's `slerp` takes the
+/// shorter arc, which [`Ends`] has already chosen at the fade's start).
+fn arc(a: Quat, b: Quat, w: f32) -> Quat {
+    let theta = a.dot(b).clamp(-1.0, 1.0).acos();
+    let sin = theta.sin();
+    if sin < 1e-4 {
+        // The two ends coincide (or are a full turn apart, where any arc will do).
+        return a.slerp(b, w);
+    }
+    ((a * (((1.0 - w) * theta).sin() / sin)) + b * ((w * theta).sin() / sin)).normalize()
 }
 
 /// One arm's continuity state.
@@ -81,17 +135,19 @@ impl ArmContinuity {
         if let (Some(before), Some(shown)) = (&self.fresh, &self.shown) {
             let elbow = fresh.elbow.distance(before.elbow);
             let wrist = fresh.wrist.distance(before.wrist);
-            let length = CROSSFADE_TIME.min(until_target);
             let turn = fresh.hand_rotation.angle_between(before.hand_rotation)
                 - self
                     .wanted
                     .map_or(0.0, |w| w.angle_between(request.hand_rotation));
+            let length = CROSSFADE_TIME.min(until_target);
             if (elbow - wrist > ELBOW_JUMP || turn > HAND_TURN_JUMP) && length > dt {
                 self.fade = Some(Fade {
                     from: *shown,
                     elapsed: 0.0,
                     length,
                     blending: false,
+                    ends: Ends::default(),
+                    asked: None,
                 });
             }
         }
@@ -99,28 +155,59 @@ impl ArmContinuity {
         let shown = match &mut self.fade {
             Some(fade) => {
                 fade.elapsed += dt;
-                let u = (fade.elapsed / fade.length).clamp(0.0, 1.0);
-                let w = u * u * (3.0 - 2.0 * u);
-                let arm = if u >= 1.0 {
-                    fresh
-                } else if fade.blending {
-                    blend(rig, &fade.from, &fresh, w)
-                } else {
-                    let bridged = bridge(rig, environment, request, &fade.from, &fresh, w);
+                let smoothstep = |fade: &Fade| {
+                    let u = (fade.elapsed / fade.length).clamp(0.0, 1.0);
+                    u * u * (3.0 - 2.0 * u)
+                };
+                let mut bridged = None;
+                if !fade.blending && fade.elapsed < fade.length {
+                    let (arm, asked) = bridge(
+                        rig,
+                        environment,
+                        request,
+                        &fade.from,
+                        &fresh,
+                        smoothstep(fade),
+                        &mut fade.ends,
+                    );
+                    // Smooth: the elbow moves with the wrist, and the hand turns no more than
+                    // the rotation asked for does (the arm solve can split an unreachable
+                    // rotation into quite another reachable one from one frame to the next:
+                    // NGT VERJAARDAGSFEEST turned 177° half-way through a bridge).
+                    let asked_before = fade.asked.unwrap_or(fade.from.hand_rotation);
                     let smooth = previous_shown.is_none_or(|before| {
-                        bridged.elbow.distance(before.elbow) - bridged.wrist.distance(before.wrist)
+                        arm.elbow.distance(before.elbow) - arm.wrist.distance(before.wrist)
                             <= ELBOW_JUMP
+                            && arm.hand_rotation.angle_between(before.hand_rotation)
+                                <= asked.angle_between(asked_before) + HAND_TURN_JUMP
                     });
+                    fade.asked = Some(asked);
                     // The bridge keeps the hand part on its path; where it cannot do so
                     // smoothly, the rest of the move blends segment by segment.
-                    if smooth && miss(&bridged) <= miss(&fresh) + BRIDGE_SLACK {
-                        bridged
+                    if smooth && miss(&arm) <= miss(&fresh) + BRIDGE_SLACK {
+                        bridged = Some(arm);
                     } else {
                         fade.blending = true;
-                        blend(rig, &fade.from, &fresh, w)
+                        // From the arm last shown: a blend from the fade's start is another
+                        // arm than the bridge at the same progress (switching to it turned
+                        // NGT VERJAARDAGSFEEST's hand 116° in one frame).
+                        if let Some(before) = previous_shown.filter(|_| fade.elapsed > dt) {
+                            fade.length -= fade.elapsed - dt;
+                            fade.elapsed = dt;
+                            fade.from = before;
+                            fade.ends = Ends::default();
+                        }
                     }
+                }
+                let arm = match bridged {
+                    Some(arm) => arm,
+                    None if fade.elapsed < fade.length => {
+                        let w = smoothstep(fade);
+                        blend(rig, &fade.from, &fresh, w, &mut fade.ends)
+                    }
+                    None => fresh,
                 };
-                if u >= 1.0 {
+                if fade.elapsed >= fade.length {
                     self.fade = None;
                 }
                 arm
@@ -137,7 +224,7 @@ impl ArmContinuity {
 /// The arm `w` of the way from solution `a` to `b` with the hand part kept on its target:
 /// swivel and hand rotation interpolated, the arm solved for them (the clearance search off,
 /// so the swivel is the one asked for), asking again for the rotation the wrist reached until
-/// the point sits.
+/// the point sits; and the interpolated hand rotation it first asked for.
 fn bridge(
     rig: &ArmRig,
     environment: &ArmEnvironment,
@@ -145,17 +232,19 @@ fn bridge(
     a: &ArmPose,
     b: &ArmPose,
     w: f32,
-) -> ArmPose {
+    ends: &mut Ends,
+) -> (ArmPose, Quat) {
     let free = ArmEnvironment {
         torso: None,
         head: None,
         ..*environment
     };
-    let rotation = a.hand_rotation.slerp(b.hand_rotation, w).normalize();
+    let to = Ends::rotation(&mut ends.hand, a.hand_rotation, b.hand_rotation);
+    let rotation = arc(a.hand_rotation, to, w);
     let mut arm_request = ArmRequest {
         wrist: request.target - rotation * request.hand_point,
         hand_rotation: Some(rotation),
-        swivel: Some(a.swivel + wrap(b.swivel - a.swivel) * w),
+        swivel: Some(a.swivel + ends.swivel(a.swivel, b.swivel) * w),
         use_clavicle: true,
     };
     let miss = |arm: &ArmPose| {
@@ -171,7 +260,7 @@ fn bridge(
         arm = solve_arm(rig, &free, &arm_request);
     }
     arm.orientation_error = arm.hand_rotation.angle_between(request.hand_rotation);
-    arm
+    (arm, rotation)
 }
 
 /// Rounds of "ask for the rotation the wrist reached" in a bridge; they converge
@@ -188,23 +277,20 @@ const BRIDGE_SLACK: f32 = 1e-3;
 /// scalars, the wrist's own rotation along its shortest arc. Slerping the forearm's world
 /// rotation instead took the elbow off its hinge mid-way (3–45° of abduction the avatar's
 /// limits forbid, NGT KLACHTEN). Positions follow from the rotations.
-fn blend(rig: &ArmRig, a: &ArmPose, b: &ArmPose, w: f32) -> ArmPose {
+fn blend(rig: &ArmRig, a: &ArmPose, b: &ArmPose, w: f32, ends: &mut Ends) -> ArmPose {
     let lerp = |x: f32, y: f32| x + (y - x) * w;
-    let clavicle_rotation = a
-        .clavicle_rotation
-        .slerp(b.clavicle_rotation, w)
-        .normalize();
+    let along = |slot: &mut Option<Quat>, from: Quat, to: Quat| {
+        arc(from, Ends::rotation(slot, from, to), w)
+    };
+    let clavicle_rotation = along(&mut ends.clavicle, a.clavicle_rotation, b.clavicle_rotation);
     let shoulder = rig.sternoclavicular + clavicle_rotation * (rig.shoulder - rig.sternoclavicular);
-    let shoulder_rotation = a
-        .shoulder_rotation
-        .slerp(b.shoulder_rotation, w)
-        .normalize();
+    let shoulder_rotation = along(&mut ends.shoulder, a.shoulder_rotation, b.shoulder_rotation);
     let elbow_flexion = lerp(a.elbow_flexion, b.elbow_flexion);
     let pronation = lerp(a.pronation, b.pronation);
     let flexed = shoulder_rotation * Quat::from_axis_angle(rig.rest.hinge_axis, elbow_flexion);
     let forearm_rotation = (flexed * rig.hand_rest.twist(pronation)).normalize();
     let wrist_local = |arm: &ArmPose| arm.forearm_rotation.conjugate() * arm.hand_rotation;
-    let wrist_rotation = wrist_local(a).slerp(wrist_local(b), w);
+    let wrist_rotation = along(&mut ends.wrist, wrist_local(a), wrist_local(b));
     let elbow = shoulder + shoulder_rotation * rig.rest.upper_arm_axis * rig.lengths.upper_arm;
     ArmPose {
         clavicle_rotation,
@@ -218,7 +304,7 @@ fn blend(rig: &ArmRig, a: &ArmPose, b: &ArmPose, w: f32) -> ArmPose {
         pronation,
         wrist_flexion: lerp(a.wrist_flexion, b.wrist_flexion),
         wrist_deviation: lerp(a.wrist_deviation, b.wrist_deviation),
-        swivel: a.swivel + wrap(b.swivel - a.swivel) * w,
+        swivel: a.swivel + ends.swivel(a.swivel, b.swivel) * w,
         shortfall: a.shortfall.max(b.shortfall),
         orientation_error: a.orientation_error.max(b.orientation_error),
         constraints_violated: a.constraints_violated || b.constraints_violated,
@@ -263,7 +349,7 @@ mod tests {
         let rig = arm_rig(&avatar, Side::Right).unwrap();
         let (a, b) = two_branches(&rig, &arm_environment(&avatar));
         for (w, end) in [(0.0, &a), (1.0, &b)] {
-            let arm = blend(&rig, &a, &b, w);
+            let arm = blend(&rig, &a, &b, w, &mut Ends::default());
             for (got, want) in [
                 (arm.shoulder, end.shoulder),
                 (arm.elbow, end.elbow),
@@ -292,7 +378,7 @@ mod tests {
         assert!(limits.excess(elbow(&a)) < 1e-3 && limits.excess(elbow(&b)) < 1e-3);
         assert!(a.elbow.distance(b.elbow) > 0.1, "two distinct branches");
         for step in 1..10 {
-            let arm = blend(&rig, &a, &b, step as f32 / 10.0);
+            let arm = blend(&rig, &a, &b, step as f32 / 10.0, &mut Ends::default());
             assert!(
                 limits.excess(elbow(&arm)) < 1e-3,
                 "{:.1}° past the elbow's limits at w = {}",
