@@ -88,12 +88,70 @@ pub(super) fn anchor_spot(
     }
     let n = place.anchors.len().max(1) as f32;
     let normal = normal.normalize_or(Vec3::Z);
+    let mut position = position / n;
+    // Between two body sites: their chord's midpoint lies inside a convex body (between the
+    // shoulders 1–2 cm deep in the chest), so the hand part went into the skin; the site
+    // meant is the skin's point on the mean normal through it.
+    if place.anchors.len() > 1
+        && place
+            .anchors
+            .iter()
+            .all(|anchor| matches!(anchor, Anchor::Fixed(..)))
+    {
+        position = onto_skin(cx.avatar, position, normal);
+    }
     Spot {
-        target: position / n + normal * place.distance,
+        target: position + normal * place.distance,
         approach: normal,
         distance: place.distance,
         label: place.label.clone(),
     }
+}
+
+/// Sphere-tracing steps of [`onto_skin`]: each step moves by the signed distance, exact when
+/// the normal is the skin's; 8 steps bring an oblique start within a micrometre.
+const SKIN_STEPS: usize = 8;
+/// [`onto_skin`] stops when the point is this near the skin (m): 0.1 mm.
+const SKIN_TOLERANCE: f32 = 1e-4;
+
+/// The point of the body's skin (the procedural body at rest, the arms and legs left out: the
+/// sites are on the trunk and head) reached from `point` inside it outward along `normal`;
+/// `point` itself when it is not inside (two sites in the air, as `beside` sites are, have
+/// their midpoint in the air too) or the body has no parts.
+fn onto_skin(avatar: &Avatar, point: Vec3, normal: Vec3) -> Vec3 {
+    let world = avatar
+        .skeleton
+        .forward_kinematics(&crate::avatar::Pose::rest(&avatar.skeleton));
+    let body: Vec<_> = avatar
+        .geometry
+        .parts()
+        .iter()
+        .filter(|part| {
+            let joint = avatar.skeleton.get(part.joint).name;
+            !(joint.starts_with("l_") || joint.starts_with("r_"))
+        })
+        .collect();
+    let signed = |p: Vec3| {
+        body.iter()
+            .map(|part| {
+                // Parts are given in their joint's rest-aligned frame, centred on the joint.
+                let local = world.orientations[part.joint.0].inverse()
+                    * (p - world.positions[part.joint.0]);
+                part.shape.signed_distance(local)
+            })
+            .fold(f32::INFINITY, f32::min)
+    };
+    // Inside, the signed distance never exceeds the way out along any line, so the steps
+    // stay inside and approach the skin from within.
+    let mut p = point;
+    for _ in 0..SKIN_STEPS {
+        let d = signed(p);
+        if !d.is_finite() || d > -SKIN_TOLERANCE {
+            break;
+        }
+        p -= normal * d;
+    }
+    p
 }
 
 /// The spot on the other hand's posed site for a `location_hand`.
