@@ -27,6 +27,8 @@ pub(super) struct Limb {
     pub geometry: HandGeometry,
     pub frame: HandFrame,
     pub joints: HandJoints,
+    /// The forearm's radius at the wrist (m), for keeping the wrist out of the torso.
+    pub wrist_radius: f32,
 }
 
 /// Resolves postures on one avatar for a signer with a given dominant hand, solves the arms
@@ -55,6 +57,13 @@ pub(super) struct Aim {
     pub part: HandPart,
     pub spot: Spot,
     pub contact: bool,
+    /// Whether the spot may move out of the torso when the wrist would be inside it: a
+    /// place near the body that is not a touch, and the first hand of a pair or a base
+    /// (the other hand follows it, so the hands still meet). Not a hand on the other hand.
+    pub movable: bool,
+    /// Whether the notation asks the hand to be close to the body there: moving the spot
+    /// out then misses that contact.
+    pub body_contact: bool,
 }
 
 /// A resolved target without the hand: where and how far.
@@ -76,6 +85,8 @@ impl Placer {
                 frame: HandFrame::at_rest(&geometry, side),
                 geometry,
                 joints: HandJoints::new(avatar, side)?,
+                wrist_radius: crate::metrics::body::forearm_wrist_radius(avatar, side)
+                    .unwrap_or(arm_rig(avatar, side)?.forearm_radius),
             })
         };
         Ok(Placer {
@@ -258,24 +269,40 @@ impl Placer {
         let (hand, frames, rotation) = shaped;
         let Aim {
             part,
-            spot,
+            mut spot,
             contact,
+            movable,
+            body_contact,
         } = aim;
-        let limb = self.limb(side);
-        let swivel_offset = wrist_friendly_offset(
-            &limb.rig,
-            &self.environment,
-            part.point,
-            spot.target,
-            rotation,
-        );
-        let request = PointRequest {
-            hand_point: part.point,
-            target: spot.target,
-            hand_rotation: rotation,
-            swivel_offset,
-        };
-        let arm = place_hand_point_from(&limb.rig, &self.environment, &request, None);
+        let solve = |target: Vec3| self.solve_placed(side, part.point, target, rotation);
+        let (mut swivel_offset, mut arm) = solve(spot.target);
+        if movable {
+            let start = spot.target;
+            for _ in 0..CLEAR_ROUNDS {
+                let push = self.wrist_push(side, arm.wrist);
+                if push == Vec3::ZERO {
+                    break;
+                }
+                spot.target += push;
+                (swivel_offset, arm) = solve(spot.target);
+            }
+            let moved = spot.target.distance(start);
+            if moved > REACH_TOLERANCE {
+                warnings.push(PlaceWarning::hand(
+                    if body_contact {
+                        WarningKind::ContactMissed
+                    } else {
+                        WarningKind::Penetration
+                    },
+                    side,
+                    format!(
+                        "{} is moved {:.0} mm out from the body: turned as notated, the wrist would be inside the torso",
+                        spot.label,
+                        moved * 1e3
+                    ),
+                ));
+            }
+        }
         let label = format!("{}; {}", spot.label, part.name);
         let state = HandState {
             side,
@@ -295,6 +322,66 @@ impl Placer {
         };
         report_misses(&state, contact, warnings);
         state
+    }
+}
+
+/// Rounds of moving a spot out of the torso ([`Placer::wrist_push`]): the wrist moves with
+/// the target when the rotation is reached, so one round suffices; a second absorbs a
+/// changed held rotation.
+const CLEAR_ROUNDS: usize = 2;
+
+impl Placer {
+    /// The elbow's swivel offset and the arm for `hand_point` at `target`, turned by
+    /// `rotation` (a posture's solve, from no previous frame).
+    fn solve_placed(
+        &self,
+        side: Side,
+        hand_point: Vec3,
+        target: Vec3,
+        rotation: Quat,
+    ) -> (f32, ArmPose) {
+        let limb = self.limb(side);
+        let swivel_offset =
+            wrist_friendly_offset(&limb.rig, &self.environment, hand_point, target, rotation);
+        let request = PointRequest {
+            hand_point,
+            target,
+            hand_rotation: rotation,
+            swivel_offset,
+        };
+        let arm = place_hand_point_from(&limb.rig, &self.environment, &request, None);
+        (swivel_offset, arm)
+    }
+
+    /// `state` with its target moved by `by` and its arm solved there.
+    pub(super) fn moved(&self, state: &HandState, by: Vec3) -> HandState {
+        let target = state.target + by;
+        let (swivel_offset, arm) =
+            self.solve_placed(state.side, state.hand_point, target, state.rotation);
+        HandState {
+            target,
+            swivel_offset,
+            arm,
+            ..state.clone()
+        }
+    }
+
+    /// How far and which way the wrist of the `side` hand at `wrist` must move to keep the
+    /// IK's clearance from the torso proxy (zero when it does): along the proxy's normal at
+    /// the wrist.
+    pub(super) fn wrist_push(&self, side: Side, wrist: Vec3) -> Vec3 {
+        let limb = self.limb(side);
+        let Some(torso) = self.environment.torso else {
+            return Vec3::ZERO;
+        };
+        let (_, axis) = crate::metrics::capsule::closest_point_on_segment(wrist, torso.a, torso.b);
+        let out = wrist - axis;
+        let wanted = torso.radius + limb.wrist_radius + self.environment.clearance;
+        let depth = wanted - out.length();
+        if depth <= 0.0 {
+            return Vec3::ZERO;
+        }
+        out.try_normalize().unwrap_or(limb.rig.body.forward) * depth
     }
 }
 

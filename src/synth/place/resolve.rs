@@ -19,6 +19,7 @@ use crate::phonology::location::{
 };
 use crate::phonology::{Direction, HandConfig, Posture, SignFlags};
 use crate::synth::WarningKind;
+use crate::synth::arm::solve::REACH_TOLERANCE;
 use crate::synth::handshape::HandPose;
 use crate::synth::side::Side;
 
@@ -155,25 +156,20 @@ pub(super) fn resolve(
         // The other hand's location is on this one: this one first.
         Some(plan) if plan.needs_other() => {
             let a = place(placer, &mut cx, a_side, a_config, None, &a_plan, None);
-            let b = place(
-                placer,
-                &mut cx,
-                b_side,
-                b_config,
-                Some(&a.hand),
-                plan,
-                Some(&a),
-            );
+            let (a, b) = place_second(placer, &mut cx, (a, &a_plan), (b_side, b_config, plan));
             (a, Some(b))
         }
-        _ => {
-            let b = b_plan
-                .as_ref()
-                .map(|plan| place(placer, &mut cx, b_side, b_config, None, plan, None));
-            let copy = b.as_ref().map(|state| &state.hand);
-            let a = place(placer, &mut cx, a_side, a_config, copy, &a_plan, b.as_ref());
-            (a, b)
-        }
+        _ => match b_plan.as_ref() {
+            Some(plan) => {
+                let b = place(placer, &mut cx, b_side, b_config, None, plan, None);
+                let (b, a) = place_second(placer, &mut cx, (b, plan), (a_side, a_config, &a_plan));
+                (a, Some(b))
+            }
+            None => (
+                place(placer, &mut cx, a_side, a_config, None, &a_plan, None),
+                None,
+            ),
+        },
     };
     if let Some(name) = a_plan.define_name() {
         let named = NamedPlace {
@@ -189,6 +185,74 @@ pub(super) fn resolve(
         warnings: cx.warnings,
     }
 }
+
+/// Place the hand that comes second, after `first` (with its plan). When it goes onto the
+/// first hand and its wrist would be inside the torso, the first hand is moved out by as much
+/// (if its spot may move, [`movability`]) and the second placed again on it, so the hands
+/// still meet (NGT AARDAPPEL: the right hand on the left in front of the chest had its wrist
+/// 40 mm in the torso). The first hand's pose is what a `nondominant` handshape copies.
+fn place_second(
+    placer: &mut Placer,
+    cx: &mut Context<'_>,
+    first: (HandState, &Plan),
+    second: (Side, HandConfig, &Plan),
+) -> (HandState, HandState) {
+    let (mut first, first_plan) = first;
+    let (side, config, plan) = second;
+    let mark = cx.warnings.len();
+    let mut placed = place(
+        placer,
+        cx,
+        side,
+        config.clone(),
+        Some(&first.hand),
+        plan,
+        Some(&first),
+    );
+    let (movable, body_contact) = movability(first_plan);
+    if !(movable && follows_other(plan)) {
+        return (first, placed);
+    }
+    let start = first.target;
+    for _ in 0..PAIR_CLEAR_ROUNDS {
+        let push = placer.wrist_push(side, placed.arm.wrist);
+        if push == Vec3::ZERO {
+            break;
+        }
+        first = placer.moved(&first, push);
+        cx.warnings.truncate(mark);
+        placed = place(
+            placer,
+            cx,
+            side,
+            config.clone(),
+            Some(&first.hand),
+            plan,
+            Some(&first),
+        );
+    }
+    let moved = first.target.distance(start);
+    if moved > REACH_TOLERANCE {
+        cx.warnings.push(PlaceWarning::hand(
+            if body_contact {
+                WarningKind::ContactMissed
+            } else {
+                WarningKind::Penetration
+            },
+            first.side,
+            format!(
+                "the hands are moved {:.0} mm further out: the other hand's wrist would be inside the torso",
+                moved * 1e3
+            ),
+        ));
+    }
+    (first, placed)
+}
+
+/// Rounds of moving a pair out of the torso ([`place_second`]): the second hand follows the
+/// first exactly when both reach their rotations; a second round absorbs a change of held
+/// rotation.
+const PAIR_CLEAR_ROUNDS: usize = 2;
 
 /// The configuration a posture gives a hand that was already placed. A target posture
 /// (`tgt_motion`, a movement ending somewhere) notates only what changes: a new location
@@ -563,6 +627,7 @@ fn place(
             ),
         ));
     }
+    let (movable, body_contact) = movability(plan);
     placer.finish_hand(
         side,
         config,
@@ -571,9 +636,36 @@ fn place(
             part,
             spot,
             contact,
+            movable,
+            body_contact,
         },
         &mut cx.warnings,
     )
+}
+
+/// Whether a hand's spot may move out when its wrist would be inside the torso, and whether
+/// the notation asks for the hand close to the body there. A place near the body that is not
+/// a touch may; so may the first hand of a pair and a base, which the other hand follows.
+fn movability(plan: &Plan) -> (bool, bool) {
+    let near = |contact: Option<Contact>| matches!(contact, Some(Contact::Touch | Contact::Close));
+    match plan {
+        Plan::Body(location, _) => {
+            let on_the_other_arm = on_arm(location.site) || on_arm(location.second_site);
+            let touching = matches!(
+                location.contact,
+                Some(Contact::Touch | Contact::Interlock | Contact::Cross)
+            );
+            (!(on_the_other_arm || touching), near(location.contact))
+        }
+        Plan::PairFirst(pair) => (true, pair.at.as_ref().is_some_and(|at| near(at.contact))),
+        Plan::Base(_) => (true, false),
+        _ => (false, false),
+    }
+}
+
+/// Whether `plan` puts the hand on the other hand (which is placed first).
+fn follows_other(plan: &Plan) -> bool {
+    matches!(plan, Plan::OnOther(_) | Plan::PairSecond(_))
 }
 
 fn contact_kind(plan: &Plan) -> Option<Contact> {

@@ -1,0 +1,89 @@
+//! The arms stay out of the torso in real NGT signs, on both built-in avatars, measured by
+//! `metrics::report` (the same capsules as the corpus table, docs/synthesis.md §9):
+//! hands meeting in front of the chest are moved out until the wrists clear it (§7), and a
+//! "between" place on the body is on the skin, not inside it.
+
+mod perform_support;
+
+use perform_support::{avatars, ngt, still};
+use signloom::avatar::Side;
+use signloom::metrics::report;
+use signloom::metrics::report::collisions::BodyPair;
+use signloom::metrics::report::tolerances::PENETRATION_TOLERANCE;
+use signloom::synth::perform::Performer;
+
+/// The deepest overlap of `pair` over the NGT sign `gloss` (its first sign) on every built-in
+/// avatar (m), with the avatar's name.
+fn deepest(gloss: &str, pair: BodyPair) -> Vec<(String, f32)> {
+    let sign = ngt(gloss).remove(0);
+    avatars()
+        .iter()
+        .map(|avatar| {
+            let mut performer = Performer::new(avatar).expect("built-in avatar");
+            let animation = performer.perform(std::slice::from_ref(&sign), &still());
+            let metrics = report(&animation, avatar).expect("metrics");
+            let depth = metrics
+                .penetrations
+                .iter()
+                .filter(|p| p.pair == pair)
+                .map(|p| p.peak.summary.max)
+                .fold(0.0, f32::max);
+            (avatar.name.clone(), depth)
+        })
+        .collect()
+}
+
+/// Two-handed signs whose hands meet close in front of the chest or between the shoulders
+/// and the chest. Taken at that distance with the notated orientations, the wrists were
+/// inside the chest: on the default avatar with ambient motion, AARDAPPEL 65 mm of left
+/// forearm in the torso and 40 mm of right, AFWASSEN 56 mm left, AARDE-AM{GROND} 41 / 38 mm.
+/// (NGT ALINEAS, hands touching between the neck and the shoulders, still has 26 mm of left
+/// forearm in the torso on the default avatar: its hands pass through the chest between the
+/// targets, see docs/synthesis.md §11.)
+#[test]
+fn hands_meeting_in_front_of_the_chest_keep_the_forearms_out_of_it() {
+    for gloss in ["AARDAPPEL", "AFWASSEN", "AARDE-AM{GROND}"] {
+        for side in Side::BOTH {
+            for (avatar, depth) in deepest(gloss, BodyPair::ForearmTorso(side)) {
+                assert!(
+                    depth <= PENETRATION_TOLERANCE,
+                    "{gloss} on {avatar}: {side:?} forearm {:.1} mm in the torso",
+                    depth * 1e3
+                );
+            }
+        }
+    }
+}
+
+/// "Between the shoulders and the chest, close" (NGT ACHTERUITGAAN-AM{GEZONDHEID}) and
+/// "between the chin and the chin left, touch" (AFSPREKEN): the midpoint of the two sites lies
+/// inside the body; the target is on the skin point over it, so the target itself is within
+/// the contact's pass band (ACHTERUITGAAN's close target lay 4 mm from the skin, below the
+/// 5–30 mm band, its midpoint inside the chest).
+#[test]
+fn a_place_between_two_body_sites_is_on_the_skin() {
+    for gloss in ["ACHTERUITGAAN-AM{GEZONDHEID}", "AFSPREKEN"] {
+        let sign = ngt(gloss).remove(0);
+        for avatar in avatars() {
+            let mut performer = Performer::new(&avatar).expect("built-in avatar");
+            let animation = performer.perform(std::slice::from_ref(&sign), &still());
+            let metrics = report(&animation, &avatar).expect("metrics");
+            let between: Vec<_> = metrics
+                .targets
+                .iter()
+                .filter(|t| t.label.starts_with("between"))
+                .filter_map(|t| t.contact.as_ref().map(|c| (t, c)))
+                .collect();
+            assert!(!between.is_empty(), "{gloss}: no between contact target");
+            for (target, contact) in between {
+                assert!(
+                    !contact.aimed_off_skin(),
+                    "{gloss} on {}: {} aimed {:.1} mm from the skin",
+                    avatar.name,
+                    target.label,
+                    contact.target_gap * 1e3
+                );
+            }
+        }
+    }
+}
