@@ -417,3 +417,28 @@ fn up_down_and_in_out_symmetry_mirror_the_other_hand_s_directions_too() {
         );
     }
 }
+
+/// The editor re-performs every posture on each keystroke: a posture placed again comes
+/// from the placer's kept placements, identical to the first solve, and a different posture
+/// is solved anew.
+#[test]
+fn a_posture_placed_again_is_the_same_and_is_not_searched_again() {
+    for avatar in avatars() {
+        let touch = spec(TOUCH_NOSE);
+        let (mut placer, first) = resolve(&avatar, Side::Right, &touch);
+        let kept = placer.cached_placements();
+        assert!(kept > 0, "the first solve is kept");
+        let manual = touch.manual.as_ref().unwrap();
+        let again = placer.resolve(&avatar, None, &manual.posture, &manual.flags);
+        assert_eq!(again, first);
+        assert_eq!(placer.cached_placements(), kept, "nothing new was solved");
+        let chest = spec("hamflathand,hamextfingeruo,hampalmd,hamchest");
+        let chest_manual = chest.manual.as_ref().unwrap();
+        let other = placer.resolve(&avatar, None, &chest_manual.posture, &chest_manual.flags);
+        assert_ne!(other.dominant.target, first.dominant.target);
+        assert!(placer.cached_placements() > kept, "a new posture is solved");
+        // A fresh placer solves the same posture to the same arm.
+        let (_, fresh) = resolve(&avatar, Side::Right, &touch);
+        assert_eq!(fresh, first);
+    }
+}

@@ -25,6 +25,7 @@ pub mod hand_point;
 mod location;
 mod orient;
 mod parts;
+mod placements;
 mod placer;
 mod point_reach;
 pub mod posture;

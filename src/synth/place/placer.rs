@@ -1,12 +1,15 @@
 //! The [`Placer`]: one avatar's arms and hands, ready to resolve postures and solve arms.
 
+use std::cell::RefCell;
+
 use glam::{Quat, Vec3};
 
 use super::config::{self, Mirror};
 use super::hand_frames::{HandFrames, HandJoints};
-use super::hand_point::{PointRequest, place_hand_point_from, wrist_friendly_offset};
+use super::hand_point::{PointRequest, place_hand_point_from};
 use super::orient::{self, OrientationDefaults};
 use super::parts::HandPart;
+use super::placements::Placements;
 use super::posture::write_arm;
 use super::shapes::{ShapeCache, ShapeRequest, unperformed};
 use super::state::{HandState, PlaceWarning, ResolvedPosture};
@@ -41,6 +44,8 @@ pub struct Placer {
     limbs: [Limb; 2],
     environment: ArmEnvironment,
     shapes: ShapeCache,
+    /// Recent postures' arm placements (interior: postures are placed through `&self`).
+    placements: RefCell<Placements>,
     pub(super) names: Vec<(String, NamedPlace)>,
 }
 
@@ -94,6 +99,7 @@ impl Placer {
             limbs: [limb(Side::Left)?, limb(Side::Right)?],
             environment: arm_environment(avatar),
             shapes: ShapeCache::default(),
+            placements: RefCell::default(),
             names: Vec::new(),
         })
     }
@@ -341,16 +347,18 @@ impl Placer {
         rotation: Quat,
     ) -> (f32, ArmPose) {
         let limb = self.limb(side);
-        let swivel_offset =
-            wrist_friendly_offset(&limb.rig, &self.environment, hand_point, target, rotation);
-        let request = PointRequest {
+        self.placements.borrow_mut().place(
+            &limb.rig,
+            &self.environment,
             hand_point,
             target,
-            hand_rotation: rotation,
-            swivel_offset,
-        };
-        let arm = place_hand_point_from(&limb.rig, &self.environment, &request, None);
-        (swivel_offset, arm)
+            rotation,
+        )
+    }
+
+    /// How many arm placements are kept for the next performance.
+    pub fn cached_placements(&self) -> usize {
+        self.placements.borrow().count()
     }
 
     /// `state` with its target moved by `by` and its arm solved there.
