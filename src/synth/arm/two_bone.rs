@@ -230,6 +230,19 @@ impl ElbowCircle {
         self.u * c + self.v * s
     }
 
+    /// The directions of ψ = 0 (the lowest point) and ψ = 90° (outward for `side`) on a
+    /// circle about the shoulder → wrist direction `axis`.
+    pub fn swivel_axes(axis: Vec3, side: Side, body: &BodyAxes) -> (Vec3, Vec3) {
+        let down = -body.up;
+        let vertical = down.dot(axis);
+        let blend =
+            ((vertical.abs() - VERTICAL_BLEND_START) / (1.0 - VERTICAL_BLEND_START)).max(0.0);
+        // Arm pointing down: the elbow goes back; pointing up: forward.
+        let reference = down - body.forward * (blend * vertical.signum());
+        let u = (reference - axis * reference.dot(axis)).normalize_or(body.forward);
+        (u, axis.cross(u) * side.sign())
+    }
+
     /// The elbow circle for a wrist target. Targets out of reach (too far, or closer than
     /// the elbow's flexion limit allows) are replaced by the closest reachable point on the
     /// same line, and the distance is reported in `shortfall`.
@@ -256,14 +269,7 @@ impl ElbowCircle {
         let cos_alpha = ((l1 * l1 + d * d - l2 * l2) / (2.0 * l1 * d)).clamp(-1.0, 1.0);
         let centre = shoulder + axis * (l1 * cos_alpha);
         let radius = l1 * (1.0 - cos_alpha * cos_alpha).max(0.0).sqrt();
-        let down = -body.up;
-        let vertical = down.dot(axis);
-        let blend =
-            ((vertical.abs() - VERTICAL_BLEND_START) / (1.0 - VERTICAL_BLEND_START)).max(0.0);
-        // Arm pointing down: the elbow goes back; pointing up: forward.
-        let reference = down - body.forward * (blend * vertical.signum());
-        let u = (reference - axis * reference.dot(axis)).normalize_or(body.forward);
-        let v = axis.cross(u) * side.sign();
+        let (u, v) = Self::swivel_axes(axis, side, body);
         ElbowCircle {
             centre,
             radius,

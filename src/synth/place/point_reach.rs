@@ -16,7 +16,7 @@ use super::hand_point::PointRequest;
 use crate::synth::arm::swivel::SwivelConstraints;
 use crate::synth::arm::{
     ArmEnvironment, ArmLengths, ArmPose, ArmRig, ElbowCircle, RestArm, choose_swivel,
-    clavicle_help, preferred_swivel, solve_on_circle, split_hand_rotation,
+    clavicle_help, preferred_swivel, split_hand_rotation,
 };
 
 /// Solve `rig` so that `request.hand_point` (wrist-relative, hand rest frame) is at
@@ -61,20 +61,22 @@ pub fn reach_point(
     let axis = to_target.normalize_or(rig.body.forward);
     let point = shoulder + axis * reach;
 
-    // The circle's frame (ψ = 0 lowest, +ψ outward) from the kernel; its size from this
+    // The circle's frame (ψ = 0 lowest, +ψ outward) as the kernel's; its size from this
     // geometry, since the kernel's own would clamp to the reach of the real forearm's
     // flexion range, which the longer, bent "bone" does not share (θ is already in range).
-    let frame = ElbowCircle::new(shoulder, effective, &rest, point, rig.side, &rig.body);
+    let (u, v) = ElbowCircle::swivel_axes(axis, rig.side, &rig.body);
     let cos_alpha = ((l1 * l1 + reach * reach - effective.forearm * effective.forearm)
         / (2.0 * l1 * reach.max(1e-6)))
     .clamp(-1.0, 1.0);
     let circle = ElbowCircle {
         centre: shoulder + axis * (l1 * cos_alpha),
         radius: l1 * (1.0 - cos_alpha * cos_alpha).max(0.0).sqrt(),
+        axis,
+        u,
+        v,
         wrist: point,
         elbow_flexion: theta,
         shortfall: 0.0,
-        ..frame
     };
     // The elbow as near the hinted one as this circle allows: the hint is the elbow of a
     // plain solve for (about) the same wrist, so switching between a plain and a held
@@ -112,7 +114,7 @@ pub fn reach_point(
         &rig.body,
         &constraints,
     );
-    let solved = solve_on_circle(&circle, shoulder, &rest, choice.swivel);
+    let solved = choice.arm;
     let forearm = solved.forearm_rotation;
     let elbow = solved.elbow;
     let wrist = elbow + forearm * (rig.rest.forearm_axis * rig.lengths.forearm);
