@@ -293,17 +293,14 @@ impl Placer {
                 (swivel_offset, arm) = solve(spot.target);
             }
             let moved = spot.target.distance(start);
-            if moved > REACH_TOLERANCE {
+            if moved > move_report(body_contact) {
                 warnings.push(PlaceWarning::hand(
-                    if body_contact {
-                        WarningKind::ContactMissed
-                    } else {
-                        WarningKind::Penetration
-                    },
+                    move_kind(body_contact),
                     side,
                     format!(
-                        "{} is moved {:.0} mm out from the body: turned as notated, the wrist would be inside the torso",
+                        "{} ({}) is moved {:.0} mm out from the body: turned as notated, the wrist would be inside the torso",
                         spot.label,
+                        side_word(side),
                         moved * 1e3
                     ),
                 ));
@@ -328,6 +325,24 @@ impl Placer {
         };
         report_misses(&state, contact, warnings);
         state
+    }
+}
+
+/// A place moved out of the torso by more than this is reported (m): where the notation asks
+/// for the hand close to the body, 5 mm, the edge of the touch band (`avatars-animation.md`
+/// §5 item 5); elsewhere 10 mm, the location pass mark (item 4). Smaller moves are within
+/// what the location means, and reporting them would bury the ones that matter.
+pub(super) fn move_report(body_contact: bool) -> f32 {
+    if body_contact { 0.005 } else { 0.01 }
+}
+
+/// How a reported move out of the torso is classed: a missed contact where the notation asks
+/// for the hand close to the body, else the penetration it avoids.
+pub(super) fn move_kind(body_contact: bool) -> WarningKind {
+    if body_contact {
+        WarningKind::ContactMissed
+    } else {
+        WarningKind::Penetration
     }
 }
 

@@ -7,7 +7,9 @@ use glam::Vec3;
 use super::config;
 use super::location::{self, Reading};
 use super::parts::{self, HandPart};
-use super::placer::{Aim, NamedPlace, Placer, Spot, other_config};
+use super::placer::{
+    Aim, NamedPlace, Placer, Spot, move_kind, move_report, other_config, side_word,
+};
 use super::spots::{
     Context, anchor_spot, neutral, notated, other_hand_spot, pair_first, pair_second_spot,
 };
@@ -19,7 +21,6 @@ use crate::phonology::location::{
 };
 use crate::phonology::{Direction, HandConfig, Posture, SignFlags};
 use crate::synth::WarningKind;
-use crate::synth::arm::solve::REACH_TOLERANCE;
 use crate::synth::handshape::HandPose;
 use crate::synth::side::Side;
 
@@ -232,17 +233,14 @@ fn place_second(
         );
     }
     let moved = first.target.distance(start);
-    if moved > REACH_TOLERANCE {
+    if moved > move_report(body_contact) {
         cx.warnings.push(PlaceWarning::hand(
-            if body_contact {
-                WarningKind::ContactMissed
-            } else {
-                WarningKind::Penetration
-            },
+            move_kind(body_contact),
             first.side,
             format!(
-                "the hands are moved {:.0} mm further out: the other hand's wrist would be inside the torso",
-                moved * 1e3
+                "the hands are moved {:.0} mm further out: the {}'s wrist would be inside the torso",
+                moved * 1e3,
+                side_word(side)
             ),
         ));
     }
