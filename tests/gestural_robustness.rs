@@ -1,9 +1,14 @@
-//! Mutated real signs: the gestural reader never panics, and whatever it reads (errors or
-//! not) writes back to a sign that reads the same.
+//! Mutated real signs: the gestural reader never panics, whatever it reads (errors or not)
+//! writes back to a sign that reads the same, and performs on both avatars without a panic
+//! or a NaN.
+
+mod perform_support;
 
 use proptest::prelude::*;
+use signloom::avatar::Avatar;
 use signloom::sigml::gestural::{read_sign, write_sign};
 use signloom::sigml::tree::{self, Attribute, Element, Node};
+use signloom::synth::perform::{PerformOptions, Performer, SignInput};
 use std::path::PathBuf;
 use std::sync::OnceLock;
 
@@ -100,4 +105,37 @@ proptest! {
         let (again, _) = read_sign(&write_sign(&spec));
         prop_assert_eq!(again, spec);
     }
+
+    #[test]
+    fn mutated_signs_perform_without_panic_or_nan(
+        sign in 0usize..1000,
+        mutations in proptest::collection::vec((0usize..40, any::<u8>(), any::<usize>()), 1..4),
+    ) {
+        let signs = corpus();
+        let mut element = signs[sign % signs.len()].clone();
+        for (target, choice, pick) in mutations {
+            let mut target = target;
+            mutate(&mut element, &mut target, choice, pick);
+        }
+        let (spec, _) = read_sign(&element);
+        for avatar in avatars() {
+            let mut performer = Performer::new(avatar).expect("built-in avatars perform");
+            let animation = performer.perform(
+                &[SignInput::unlocated(spec.clone())],
+                &PerformOptions::default(),
+            );
+            prop_assert!(animation.duration().is_finite());
+            for (i, pose) in animation.frames().iter().enumerate() {
+                prop_assert!(pose.root_position.is_finite(), "frame {i}");
+                for q in pose.rotations() {
+                    prop_assert!(q.is_finite() && (q.length() - 1.0).abs() < 1e-3, "frame {i}: {q}");
+                }
+            }
+        }
+    }
+}
+
+fn avatars() -> &'static [Avatar] {
+    static AVATARS: OnceLock<Vec<Avatar>> = OnceLock::new();
+    AVATARS.get_or_init(perform_support::avatars)
 }
