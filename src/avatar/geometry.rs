@@ -187,11 +187,22 @@ impl BodyGeometry {
     /// Signed distance from a rest-pose world point to the nearest body surface, and the
     /// part it is nearest to.
     pub fn rest_distance(&self, point: Vec3) -> (f32, &BodyPart) {
+        self.rest_nearest(point, |_| true)
+            .expect("a body has parts")
+    }
+
+    /// [`BodyGeometry::rest_distance`] among the parts `keep` accepts; `None` when it
+    /// accepts none.
+    pub fn rest_nearest(
+        &self,
+        point: Vec3,
+        keep: impl Fn(&BodyPart) -> bool,
+    ) -> Option<(f32, &BodyPart)> {
         self.parts
             .iter()
+            .filter(|part| keep(part))
             .map(|part| (self.rest_shape(part).signed_distance(point), part))
             .min_by(|a, b| a.0.total_cmp(&b.0))
-            .expect("a body has parts")
     }
 }
 

@@ -119,33 +119,18 @@ const SKIN_TOLERANCE: f32 = 1e-4;
 /// `point` itself when it is not inside (two sites in the air, as `beside` sites are, have
 /// their midpoint in the air too) or the body has no parts.
 fn onto_skin(avatar: &Avatar, point: Vec3, normal: Vec3) -> Vec3 {
-    let world = avatar
-        .skeleton
-        .forward_kinematics(&crate::avatar::Pose::rest(&avatar.skeleton));
-    let body: Vec<_> = avatar
-        .geometry
-        .parts()
-        .iter()
-        .filter(|part| {
-            let joint = avatar.skeleton.get(part.joint).name;
-            !(joint.starts_with("l_") || joint.starts_with("r_"))
-        })
-        .collect();
-    let signed = |p: Vec3| {
-        body.iter()
-            .map(|part| {
-                // Parts are given in their joint's rest-aligned frame, centred on the joint.
-                let local = world.orientations[part.joint.0].inverse()
-                    * (p - world.positions[part.joint.0]);
-                part.shape.signed_distance(local)
-            })
-            .fold(f32::INFINITY, f32::min)
+    // An arm's or hand's part hangs from a sided joint (the ears, also sided, from the skull).
+    let limb = |part: &crate::avatar::BodyPart| {
+        let joint = &avatar.skeleton.get(part.joint).name;
+        joint.starts_with("l_") || joint.starts_with("r_")
     };
     // Inside, the signed distance never exceeds the way out along any line, so the steps
     // stay inside and approach the skin from within.
     let mut p = point;
     for _ in 0..SKIN_STEPS {
-        let d = signed(p);
+        let Some((d, _)) = avatar.geometry.rest_nearest(p, |part| !limb(part)) else {
+            break;
+        };
         if !d.is_finite() || d > -SKIN_TOLERANCE {
             break;
         }
