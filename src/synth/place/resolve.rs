@@ -201,15 +201,18 @@ fn place_second(
     let (mut first, first_plan) = first;
     let (side, config, plan) = second;
     let mark = cx.warnings.len();
-    let mut placed = place(
-        placer,
-        cx,
-        side,
-        config.clone(),
-        Some(&first.hand),
-        plan,
-        Some(&first),
-    );
+    let place_on = |placer: &mut Placer, cx: &mut Context<'_>, first: &HandState| {
+        place(
+            placer,
+            cx,
+            side,
+            config.clone(),
+            Some(&first.hand),
+            plan,
+            Some(first),
+        )
+    };
+    let mut placed = place_on(placer, cx, &first);
     let (movable, body_contact) = movability(first_plan);
     if !(movable && follows_other(plan)) {
         return (first, placed);
@@ -222,15 +225,7 @@ fn place_second(
         }
         first = placer.moved(&first, push);
         cx.warnings.truncate(mark);
-        placed = place(
-            placer,
-            cx,
-            side,
-            config.clone(),
-            Some(&first.hand),
-            plan,
-            Some(&first),
-        );
+        placed = place_on(placer, cx, &first);
     }
     let moved = first.target.distance(start);
     if moved > move_report(body_contact) {
