@@ -88,35 +88,34 @@ fn mutate(element: &mut Element, target: &mut usize, choice: u8, pick: usize) {
     }
 }
 
+/// A real sign with one to three mutations.
+fn mutated_sign() -> impl Strategy<Value = Element> {
+    (
+        0usize..1000,
+        proptest::collection::vec((0usize..40, any::<u8>(), any::<usize>()), 1..4),
+    )
+        .prop_map(|(sign, mutations)| {
+            let signs = corpus();
+            let mut element = signs[sign % signs.len()].clone();
+            for (target, choice, pick) in mutations {
+                let mut target = target;
+                mutate(&mut element, &mut target, choice, pick);
+            }
+            element
+        })
+}
+
 proptest! {
     #![proptest_config(ProptestConfig::with_cases(256))]
     #[test]
-    fn mutated_signs_read_without_panic_and_round_trip(
-        sign in 0usize..1000,
-        mutations in proptest::collection::vec((0usize..40, any::<u8>(), any::<usize>()), 1..4),
-    ) {
-        let signs = corpus();
-        let mut element = signs[sign % signs.len()].clone();
-        for (target, choice, pick) in mutations {
-            let mut target = target;
-            mutate(&mut element, &mut target, choice, pick);
-        }
+    fn mutated_signs_read_without_panic_and_round_trip(element in mutated_sign()) {
         let (spec, _) = read_sign(&element);
         let (again, _) = read_sign(&write_sign(&spec));
         prop_assert_eq!(again, spec);
     }
 
     #[test]
-    fn mutated_signs_perform_without_panic_or_nan(
-        sign in 0usize..1000,
-        mutations in proptest::collection::vec((0usize..40, any::<u8>(), any::<usize>()), 1..4),
-    ) {
-        let signs = corpus();
-        let mut element = signs[sign % signs.len()].clone();
-        for (target, choice, pick) in mutations {
-            let mut target = target;
-            mutate(&mut element, &mut target, choice, pick);
-        }
+    fn mutated_signs_perform_without_panic_or_nan(element in mutated_sign()) {
         let (spec, _) = read_sign(&element);
         for avatar in avatars() {
             let mut performer = Performer::new(avatar).expect("built-in avatars perform");
@@ -125,12 +124,8 @@ proptest! {
                 &PerformOptions::default(),
             );
             prop_assert!(animation.duration().is_finite());
-            for (i, pose) in animation.frames().iter().enumerate() {
-                prop_assert!(pose.root_position.is_finite(), "frame {i}");
-                for q in pose.rotations() {
-                    prop_assert!(q.is_finite() && (q.length() - 1.0).abs() < 1e-3, "frame {i}: {q}");
-                }
-            }
+            let problem = perform_support::non_finite(&animation);
+            prop_assert!(problem.is_none(), "{problem:?}");
         }
     }
 }

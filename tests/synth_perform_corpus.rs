@@ -48,20 +48,8 @@ fn hearai_signs() -> Vec<SignInput> {
 }
 
 fn assert_finite(animation: &Animation, what: &str) {
-    for (i, pose) in animation.frames().iter().enumerate() {
-        assert!(pose.root_position.is_finite(), "{what}: frame {i} root");
-        for q in pose.rotations() {
-            assert!(
-                q.is_finite() && (q.length() - 1.0).abs() < 1e-3,
-                "{what}: frame {i}: {q}"
-            );
-        }
-    }
-    for m in &animation.targets {
-        assert!(
-            m.position.is_finite() && m.time.is_finite(),
-            "{what}: mark {m:?}"
-        );
+    if let Some(problem) = non_finite(animation) {
+        panic!("{what}: {problem}");
     }
 }
 

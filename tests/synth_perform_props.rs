@@ -9,7 +9,7 @@ mod perform_support;
 
 use std::sync::OnceLock;
 
-use perform_support::avatars;
+use perform_support::{avatars, non_finite};
 use proptest::prelude::*;
 use signloom::avatar::Avatar;
 use signloom::notation::symbols::Category;
@@ -130,15 +130,8 @@ fn check(texts: &[String], options: &PerformOptions) -> Result<(), TestCaseError
             duration.is_finite() && duration >= 0.0,
             "duration {duration}"
         );
-        for (i, pose) in animation.frames().iter().enumerate() {
-            prop_assert!(pose.root_position.is_finite(), "frame {i}: root");
-            for q in pose.rotations() {
-                prop_assert!(
-                    q.is_finite() && (q.length() - 1.0).abs() < 1e-3,
-                    "frame {i}: {q}"
-                );
-            }
-        }
+        let problem = non_finite(&animation);
+        prop_assert!(problem.is_none(), "{problem:?}");
         prop_assert_eq!(animation.signs.len(), inputs.len());
         for timing in &animation.signs {
             prop_assert!(
@@ -146,9 +139,6 @@ fn check(texts: &[String], options: &PerformOptions) -> Result<(), TestCaseError
                 "{timing:?}"
             );
             prop_assert!(timing.end <= duration + 1e-3, "{timing:?} past {duration}");
-        }
-        for mark in &animation.targets {
-            prop_assert!(mark.position.is_finite() && mark.time.is_finite());
         }
         for warning in &animation.warnings {
             prop_assert!(warning.sign < inputs.len(), "{warning:?}");

@@ -115,3 +115,25 @@ pub fn still() -> signloom::synth::perform::PerformOptions {
         ..Default::default()
     }
 }
+
+/// The first value of `animation` that is not finite (a frame's root, a joint rotation that
+/// is not a finite unit quaternion, a target mark), said as where it is; `None` when all are.
+pub fn non_finite(animation: &Animation) -> Option<String> {
+    for (i, pose) in animation.frames().iter().enumerate() {
+        if !pose.root_position.is_finite() {
+            return Some(format!("frame {i}: root {}", pose.root_position));
+        }
+        if let Some(q) = pose
+            .rotations()
+            .iter()
+            .find(|q| !q.is_finite() || (q.length() - 1.0).abs() >= 1e-3)
+        {
+            return Some(format!("frame {i}: {q}"));
+        }
+    }
+    animation
+        .targets
+        .iter()
+        .find(|m| !m.position.is_finite() || !m.time.is_finite())
+        .map(|m| format!("mark {m:?}"))
+}
