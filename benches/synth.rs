@@ -151,8 +151,8 @@ fn bench_perform(c: &mut Criterion) {
 }
 
 /// A touch-nose sign and a two-handed sign with a location on the other hand, parsed and
-/// lowered, resolved on the default avatar (shapes cached after the first call, as when the
-/// editor re-synthesizes on every keystroke); and one arm re-solved for a target moved 5 mm,
+/// lowered, resolved on the default avatar (shapes and placements kept after the first call,
+/// as when the editor re-synthesizes on every keystroke, and on a new placer); and one arm re-solved for a target moved 5 mm,
 /// warm-started from the resolved arm (what the performer does per frame).
 fn bench_place(c: &mut Criterion) {
     use signloom::avatar::default_avatar;
@@ -177,6 +177,28 @@ fn bench_place(c: &mut Criterion) {
     c.bench_function("place: resolve two-handed posture on the other hand", |b| {
         b.iter(|| black_box(placer.resolve(&avatar, None, &on_hand.posture, &on_hand.flags)))
     });
+    // The first resolve on a new placer: handshape solved and placement searched (the rows
+    // above reuse both, as the editor does for every posture but the edited one).
+    let fresh = || Placer::new(&avatar, Side::Right).expect("rig");
+    c.bench_function("place: resolve touch-nose posture, first time", |b| {
+        b.iter_batched(
+            fresh,
+            |mut placer| black_box(placer.resolve(&avatar, None, &nose.posture, &nose.flags)),
+            criterion::BatchSize::SmallInput,
+        )
+    });
+    c.bench_function(
+        "place: resolve two-handed posture on the other hand, first time",
+        |b| {
+            b.iter_batched(
+                fresh,
+                |mut placer| {
+                    black_box(placer.resolve(&avatar, None, &on_hand.posture, &on_hand.flags))
+                },
+                criterion::BatchSize::SmallInput,
+            )
+        },
+    );
     let resolved = placer.resolve(&avatar, None, &nose.posture, &nose.flags);
     let state = &resolved.dominant;
     c.bench_function("place: solve_arm_at, warm, target moved 5 mm", |b| {
