@@ -228,3 +228,42 @@ fn obsolete_crossing_movement_is_accepted_with_a_warning() {
     assert_eq!(parsed.diagnostics[0].span, Span::at(3));
     assert!(parsed.diagnostics[0].message.contains("obsolete"));
 }
+
+/// The text shown to a transcriber names each alternative once: those the message already
+/// spells out are not repeated in brackets, and a construct that another rule describes more
+/// fully at the same point ("a handshape" beside "a handshape (or a symmetry operator, …)")
+/// is not listed twice.
+#[test]
+fn alternatives_are_named_once() {
+    let parsed = rejected("flathand,extfingero,palmd,chest,touch,touch");
+    let e = errors(&parsed);
+    assert!(
+        e[0].message
+            .contains("expected `hamnomotion` or a movement")
+    );
+    assert_eq!(e[0].expected, ["`hamnomotion`", "a movement"]);
+    assert_eq!(e[0].text(), e[0].message, "the message lists them already");
+
+    let parsed = rejected("flathand,extfingero,repeatfromstart");
+    let e = errors(&parsed);
+    assert!(e[0].message.contains("a palm orientation must follow"));
+    let text = e[0].text();
+    assert!(
+        text.ends_with("(expected `hambetween`, `hamorirelative`)"),
+        "{text}"
+    );
+
+    let parsed = rejected("extfingeru,palmd,chest");
+    let e = errors(&parsed);
+    let handshapes = e[0]
+        .expected
+        .iter()
+        .filter(|x| x.starts_with("a handshape"));
+    assert_eq!(handshapes.count(), 1, "{:?}", e[0].expected);
+    assert_eq!(
+        e[0].text().matches("a handshape").count(),
+        1,
+        "{}",
+        e[0].text()
+    );
+}

@@ -164,24 +164,11 @@ pub fn text_line(file: &str, index: usize, sign: &Sign, diagnostic: &SigmlDiagno
     if diagnostic.at_symbols {
         let _ = write!(line, " symbols {}..{}", d.span.start, d.span.end);
     }
-    let _ = write!(line, ": {}", message(d));
+    let _ = write!(line, ": {}", d.text());
     if let (true, SignBody::Hns(hns)) = (diagnostic.at_symbols, &sign.body) {
         let _ = write!(line, " | near: {}", context(hns, d.span));
     }
     line
-}
-
-/// The message with what would have been accepted, as one sentence.
-fn message(diagnostic: &signloom::notation::Diagnostic) -> String {
-    if diagnostic.expected.is_empty() {
-        diagnostic.message.clone()
-    } else {
-        format!(
-            "{} (expected {})",
-            diagnostic.message,
-            diagnostic.expected.join(", ")
-        )
-    }
 }
 
 /// The symbol names around `span`, the span's own in brackets (`^` marks a point between
@@ -247,7 +234,7 @@ fn json_line(
                 severity: d.diagnostic.severity.as_str(),
                 start: d.diagnostic.span.start,
                 end: d.diagnostic.span.end,
-                message: message(&d.diagnostic),
+                message: d.diagnostic.text(),
             })
             .collect(),
     };

@@ -101,6 +101,23 @@ impl Diagnostic {
         self
     }
 
+    /// The message and, in brackets, what else would have been accepted: only the
+    /// alternatives the message does not already name (a short list is spelled out in the
+    /// message itself, and saying it twice reads as noise).
+    pub fn text(&self) -> String {
+        let unnamed: Vec<&str> = self
+            .expected
+            .iter()
+            .map(String::as_str)
+            .filter(|what| !self.message.contains(what))
+            .collect();
+        if unnamed.is_empty() {
+            self.message.clone()
+        } else {
+            format!("{} (expected {})", self.message, unnamed.join(", "))
+        }
+    }
+
     /// True for errors.
     pub fn is_error(&self) -> bool {
         self.severity == Severity::Error
@@ -115,11 +132,7 @@ impl fmt::Display for Diagnostic {
             self.severity.as_str(),
             self.span.start,
             self.span.end,
-            self.message
-        )?;
-        if !self.expected.is_empty() {
-            write!(f, " (expected {})", self.expected.join(", "))?;
-        }
-        Ok(())
+            self.text()
+        )
     }
 }

@@ -31,7 +31,7 @@ pub fn show(
                     "{}  {}  {}",
                     diagnostic.severity.as_str(),
                     span_text(diagnostic.span),
-                    diagnostic_text(diagnostic)
+                    diagnostic.text()
                 ))
                 .color(severity_color(diagnostic.severity));
                 let row = ui
@@ -47,7 +47,7 @@ pub fn show(
                     format!(
                         "gestural form, {}: {}",
                         span_text(remark.span),
-                        diagnostic_text(remark)
+                        remark.text()
                     ),
                 );
             }
@@ -57,7 +57,7 @@ pub fn show(
                     format!(
                         "pasted text, name {}: {}",
                         problem.span.start + 1,
-                        diagnostic_text(problem)
+                        problem.text()
                     ),
                 );
             }
@@ -67,7 +67,7 @@ pub fn show(
                     format!(
                         "in the file, line {}: {}",
                         problem.position,
-                        diagnostic_text(&problem.diagnostic)
+                        problem.diagnostic.text()
                     ),
                 );
             }
@@ -82,17 +82,5 @@ fn span_text(span: Span) -> String {
         0 => format!("before symbol {}", span.start + 1),
         1 => format!("symbol {}", span.start + 1),
         _ => format!("symbols {}-{}", span.start + 1, span.end),
-    }
-}
-
-fn diagnostic_text(diagnostic: &Diagnostic) -> String {
-    if diagnostic.expected.is_empty() {
-        diagnostic.message.clone()
-    } else {
-        format!(
-            "{} (expected {})",
-            diagnostic.message,
-            diagnostic.expected.join(", ")
-        )
     }
 }

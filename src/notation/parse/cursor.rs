@@ -95,9 +95,16 @@ impl<'t> Cursor<'t> {
             self.furthest = self.pos;
             self.expected.clear();
         }
-        if self.pos == self.furthest && !self.expected.contains(&what) {
-            self.expected.push(what);
+        if self.pos != self.furthest {
+            return;
         }
+        // "a handshape" says less than "a handshape (or a symmetry operator, …)" recorded by
+        // another rule at the same point: keep only the fuller one.
+        if self.expected.iter().any(|e| e.what.starts_with(what.what)) {
+            return;
+        }
+        self.expected.retain(|e| !what.what.starts_with(e.what));
+        self.expected.push(what);
     }
 
     /// Records `what` as expected and fails.
