@@ -283,6 +283,26 @@ impl Placer {
         let solve = |target: Vec3| self.solve_placed(side, part.point, target, rotation);
         let (mut swivel_offset, mut arm) = solve(spot.target);
         if movable {
+            // Out of the shoulder's dead zone first (the arm then points another way), then
+            // out of the torso.
+            if let Some((forward, placed)) =
+                self.reach_forward(side, part.point, rotation, spot.target)
+            {
+                spot.target += forward;
+                (swivel_offset, arm) = placed;
+                if forward.length() > move_report(body_contact) {
+                    warnings.push(PlaceWarning::hand(
+                        move_kind_for_reach(body_contact),
+                        side,
+                        format!(
+                            "{} ({}) is moved {:.0} mm forward: turned as notated, the hand cannot reach it so near the shoulder",
+                            spot.label,
+                            side_word(side),
+                            forward.length() * 1e3
+                        ),
+                    ));
+                }
+            }
             let start = spot.target;
             for _ in 0..CLEAR_ROUNDS {
                 let push = self.wrist_push(side, arm.wrist);
@@ -346,6 +366,26 @@ pub(super) fn move_kind(body_contact: bool) -> WarningKind {
     }
 }
 
+/// How a reported move out of the shoulder's dead zone is classed: a missed contact where
+/// the notation asks for the hand close to the body, else the target the arm could not reach.
+pub(super) fn move_kind_for_reach(body_contact: bool) -> WarningKind {
+    if body_contact {
+        WarningKind::ContactMissed
+    } else {
+        WarningKind::Unreachable
+    }
+}
+
+/// How far beyond the bent arm's shortest reach a moved wrist is put (m): 15 mm, so that the
+/// clavicle's help and the swivel search need not bring the elbow to its flexion limit.
+const DEAD_ZONE_MARGIN: f32 = 0.015;
+
+/// Steps of moving an unreachable place near the shoulder further forward (m): 2 cm, ten at
+/// most (20 cm, about a forearm's half length: beyond that the hand is no longer at the
+/// notated place).
+const FORWARD_STEP: f32 = 0.02;
+const FORWARD_STEPS: usize = 10;
+
 /// Rounds of moving a spot out of the torso ([`Placer::wrist_push`]): the wrist moves with
 /// the target when the rotation is reached, so one round suffices; a second absorbs a
 /// changed held rotation.
@@ -387,6 +427,67 @@ impl Placer {
             arm,
             ..state.clone()
         }
+    }
+
+    /// Where in front of `target` the `side` hand reaches it turned by `rotation` with
+    /// `hand_point` (wrist-relative) there, when it cannot at `target` itself for being too
+    /// near the shoulder: the move and the placement there; `None` when the place is
+    /// reachable as notated, or not near the shoulder, or nowhere in front places the hand
+    /// (it then stays as notated and its miss is reported).
+    fn reach_forward(
+        &self,
+        side: Side,
+        hand_point: Vec3,
+        rotation: Quat,
+        target: Vec3,
+    ) -> Option<(Vec3, (f32, ArmPose))> {
+        let solve = |target: Vec3| self.solve_placed(side, hand_point, target, rotation);
+        let misses = |arm: &ArmPose, target: Vec3| {
+            (arm.wrist + arm.hand_rotation * hand_point).distance(target) > REACH_TOLERANCE
+        };
+        let rig = &self.limb(side).rig;
+        let wrist = target - rotation * hand_point;
+        let mut forward = self.reach_push(side, wrist);
+        let mut placed = solve(target + forward);
+        // Beside the dead zone the hand's turn can still make the place unreachable (a wrist
+        // over the shoulder with the fingers up needs the forearm to point down): further
+        // forward in steps until that places the hand.
+        let near = wrist.distance(rig.shoulder) < rig.lengths.total() * 0.5;
+        if misses(&placed.1, target + forward) {
+            if !near {
+                return None;
+            }
+            let step = rig.body.forward * FORWARD_STEP;
+            for _ in 0..FORWARD_STEPS {
+                forward += step;
+                placed = solve(target + forward);
+                if !misses(&placed.1, target + forward) {
+                    break;
+                }
+            }
+        }
+        (forward != Vec3::ZERO && !misses(&placed.1, target + forward)).then_some((forward, placed))
+    }
+
+    /// How far the wrist of the `side` hand, wanted at `wrist`, must move forward to be
+    /// reachable (zero when it is): no elbow bends far enough to bring the wrist nearer the
+    /// shoulder than the arm's shortest reach, and the nearest point it does reach lies on
+    /// the far side of the shoulder from the trunk — a wrist wanted just over the shoulder
+    /// top raised the whole arm over the head (NGT BELEEFD). In front of the shoulder, as a
+    /// signer holds a hand there, the hand stays where a viewer sees the location.
+    pub(super) fn reach_push(&self, side: Side, wrist: Vec3) -> Vec3 {
+        let rig = &self.limb(side).rig;
+        let shortest = rig.rest.min_reach(rig.lengths) + DEAD_ZONE_MARGIN;
+        let from_shoulder = wrist - rig.shoulder;
+        let gap = shortest * shortest - from_shoulder.length_squared();
+        // Outside the dead zone (or a wrist that is not finite): nothing to move.
+        if gap.is_nan() || gap <= 0.0 {
+            return Vec3::ZERO;
+        }
+        // The smallest d ≥ 0 with |from_shoulder + forward·d| = shortest.
+        let along = from_shoulder.dot(rig.body.forward);
+        let d = -along + (along * along + gap).sqrt();
+        rig.body.forward * d
     }
 
     /// How far and which way the wrist of the `side` hand at `wrist` must move to keep the
