@@ -13,21 +13,6 @@ use signloom::avatar::Avatar;
 use signloom::synth::Animation;
 use signloom::synth::perform::{PerformOptions, Performer, SignInput};
 
-fn ngt_signs() -> Vec<SignInput> {
-    let dir = PathBuf::from(env!("CARGO_MANIFEST_DIR")).join("tests/corpora/ngt-gestural");
-    let mut files: Vec<PathBuf> = std::fs::read_dir(dir)
-        .expect("corpus directory")
-        .map(|entry| entry.expect("entry").path())
-        .filter(|path| path.extension().is_some_and(|ext| ext == "sigml"))
-        .collect();
-    files.sort();
-    files
-        .iter()
-        .flat_map(|path| gestural(&std::fs::read_to_string(path).expect("readable")))
-        .map(SignInput::unlocated)
-        .collect()
-}
-
 fn hearai_signs() -> Vec<SignInput> {
     let path =
         PathBuf::from(env!("CARGO_MANIFEST_DIR")).join("tests/corpora/hearai/test_source.txt");
@@ -117,7 +102,7 @@ fn report(name: &str, mut summary: Summary) {
 
 #[test]
 fn every_ngt_sign_performs_without_panic_or_nan() {
-    let signs = ngt_signs();
+    let signs = ngt_all();
     assert!(signs.len() >= 2203, "{} signs", signs.len());
     let summary = run(&avatars()[0], &signs, "ngt");
     report("ngt", summary);
@@ -253,7 +238,7 @@ fn elbows_stay_hinges_through_real_signs() {
             worst.to_degrees()
         );
     }
-    let sample: Vec<SignInput> = ngt_signs().into_iter().step_by(10).collect();
+    let sample: Vec<SignInput> = ngt_all().into_iter().step_by(10).collect();
     let over: Vec<(usize, f32)> = sample
         .iter()
         .enumerate()
@@ -342,7 +327,7 @@ fn hands_turn_continuously_through_real_signs() {
         fps: 60.0,
         ..PerformOptions::default()
     };
-    let sample: Vec<SignInput> = ngt_signs().into_iter().step_by(5).collect();
+    let sample: Vec<SignInput> = ngt_all().into_iter().step_by(5).collect();
     let mut turns: Vec<(f32, String)> = sample
         .iter()
         .map(|sign| {

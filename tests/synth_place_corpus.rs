@@ -3,12 +3,10 @@
 //! count of what the placement had to report (`--nocapture` prints the table).
 
 mod perform_support;
-use perform_support::avatars;
+use perform_support::{avatars, ngt_all};
 use signloom::avatar::{Avatar, Pose};
 use signloom::notation::parse;
 use signloom::phonology::{Manual, SignSpec, lower_parsed};
-use signloom::sigml::gestural::read_sign;
-use signloom::sigml::{Item, SignBody, read};
 use signloom::synth::Side;
 use signloom::synth::place::{Placer, ResolvedPosture};
 use std::collections::BTreeMap;
@@ -21,25 +19,7 @@ fn corpus(name: &str) -> PathBuf {
 }
 
 fn ngt_signs() -> Vec<SignSpec> {
-    let mut files: Vec<PathBuf> = std::fs::read_dir(corpus("ngt-gestural"))
-        .expect("corpus directory")
-        .map(|entry| entry.expect("entry").path())
-        .filter(|path| path.extension().is_some_and(|ext| ext == "sigml"))
-        .collect();
-    files.sort();
-    let mut signs = Vec::new();
-    for path in files {
-        let text = std::fs::read_to_string(&path).expect("readable");
-        let document = read(&text).expect("well-formed SiGML");
-        for item in &document.items {
-            if let Item::Sign(sign) = item
-                && let SignBody::Gestural(element) = &sign.body
-            {
-                signs.push(read_sign(element).0);
-            }
-        }
-    }
-    signs
+    ngt_all().into_iter().map(|sign| sign.spec).collect()
 }
 
 fn hearai_signs() -> Vec<SignSpec> {

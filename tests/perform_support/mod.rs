@@ -103,6 +103,23 @@ pub fn ngt(gloss: &str) -> Vec<signloom::synth::perform::SignInput> {
         .collect()
 }
 
+/// Every sign of the NGT corpus (tests/corpora/ngt-gestural), in file-name order.
+pub fn ngt_all() -> Vec<signloom::synth::perform::SignInput> {
+    let dir =
+        std::path::PathBuf::from(env!("CARGO_MANIFEST_DIR")).join("tests/corpora/ngt-gestural");
+    let mut files: Vec<std::path::PathBuf> = std::fs::read_dir(dir)
+        .expect("corpus directory")
+        .map(|entry| entry.expect("entry").path())
+        .filter(|path| path.extension().is_some_and(|ext| ext == "sigml"))
+        .collect();
+    files.sort();
+    files
+        .iter()
+        .flat_map(|path| gestural(&std::fs::read_to_string(path).expect("readable")))
+        .map(signloom::synth::perform::SignInput::unlocated)
+        .collect()
+}
+
 /// A sign from HamNoSys symbol names, lowered to its `SignSpec` alone (for the placer).
 pub fn spec(names: &str) -> SignSpec {
     hamnosys(names).spec
