@@ -114,8 +114,13 @@ fn violation(
             .max(0.0);
     }
     if let Some(head) = &limits.head {
-        v += (limits.forearm_radius + limits.clearance - head.segment_distance(elbow, wrist))
-            .max(0.0);
+        // The wrist's own nearness to the head is the notation's (a hand at the face, the
+        // same for every ψ): only the forearm coming nearer than its wrist counts. Counting
+        // it made every elbow infeasible for a hand before the eyes, and the least-bad one
+        // was raised over the head (NGT MAXIMA).
+        let wanted = limits.forearm_radius + limits.clearance;
+        let allowed = wanted.min(head.segment_distance(wrist, wrist));
+        v += (allowed - head.segment_distance(elbow, wrist)).max(0.0);
     }
     let angles = ShoulderAngles::from_rotation(
         solution.shoulder_rotation,

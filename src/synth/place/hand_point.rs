@@ -55,6 +55,11 @@ const SWIVEL_REFINE_ROUNDS: usize = 5;
 /// 0.1, i.e. the elbow moves 10° from its natural place only to turn the hand 1° closer;
 /// among near-equal wrists it keeps the natural elbow.
 const SWIVEL_COST: f32 = 0.1;
+/// Orientation error (radians) a metre of elbow above the shoulder is worth: 3.5, i.e. an
+/// elbow raised 10 cm over the shoulder must turn the hand 20° closer to be chosen. Signers
+/// lift the elbow over the shoulder only to reach above the head; for a hand at the face a
+/// raised elbow with the forearm hanging from it reads as a pose, not a sign.
+const ELBOW_RAISE_COST: f32 = 3.5;
 /// Cost of an arm that runs into the body where the rules' arm did not: more than any
 /// orientation error.
 const COLLISION_COST: f32 = 10.0;
@@ -71,6 +76,12 @@ pub struct PointRequest {
     pub hand_rotation: Quat,
     /// Added to the seed's swivel angle (radians), from [`wrist_friendly_offset`].
     pub swivel_offset: f32,
+}
+
+/// What an elbow raised over the shoulder costs, in radians of orientation error
+/// ([`ELBOW_RAISE_COST`] per metre above it).
+fn raise_cost(rig: &ArmRig, arm: &ArmPose) -> f32 {
+    ELBOW_RAISE_COST * (arm.elbow - arm.shoulder).dot(rig.body.up).max(0.0)
 }
 
 /// The seed's swivel angle for a wrist at `wrist`, plus `offset`; `None` (the rules alone)
@@ -145,6 +156,7 @@ pub fn wrist_friendly_offset(
         let collision = arm.constraints_violated && !natural.constraints_violated;
         arm.orientation_error
             + SWIVEL_COST * (arm.swivel - rules).abs()
+            + raise_cost(rig, arm)
             + if collision { COLLISION_COST } else { 0.0 }
     };
     let coarse = (SWIVEL_SPAN / SWIVEL_STEP).round() as i32;
@@ -265,12 +277,15 @@ pub fn place_hand_point_from(
             return arm;
         }
     }
+    // A placement that reaches as well wins when it turns the hand clearly closer, an elbow
+    // raised over the shoulder counted against it.
     let better = |a: &ArmPose, b: &ArmPose| {
         let (ma, mb) = (miss(a), miss(b));
         if (ma - mb).abs() > REACH_MARGIN {
             ma < mb
         } else {
-            a.orientation_error + ORIENTATION_MARGIN < b.orientation_error
+            a.orientation_error + raise_cost(rig, a) + ORIENTATION_MARGIN
+                < b.orientation_error + raise_cost(rig, b)
         }
     };
     // Candidate held rotations: what the first solve reached, the same forearm twist with

@@ -1,0 +1,81 @@
+//! Elbows are not raised over the shoulder with the forearm hanging from them, a pose signers
+//! take only to reach above the head (docs/synthesis.md §4, §7): the swivel search weighs an
+//! elbow's height over the shoulder, and a hand at the face does not count its own wrist as
+//! the forearm running into the head.
+
+mod perform_support;
+
+use glam::Vec3;
+use perform_support::{avatars, joint, ngt, still};
+use signloom::avatar::{Avatar, default_avatar};
+use signloom::synth::Animation;
+use signloom::synth::perform::{Performer, SignInput};
+
+/// An elbow this far over its shoulder (m) with the wrist below it is "raised": 10 cm.
+const RAISED: f32 = 0.10;
+
+/// Frames × arms of `animation` with a raised elbow.
+fn raised_frames(avatar: &Avatar, animation: &Animation) -> usize {
+    let arms = [
+        ("r_shoulder", "r_elbow", "r_radiocarpal"),
+        ("l_shoulder", "l_elbow", "l_radiocarpal"),
+    ]
+    .map(|(s, e, w)| (joint(avatar, s), joint(avatar, e), joint(avatar, w)));
+    animation
+        .frames()
+        .iter()
+        .map(|pose| {
+            let world = avatar.skeleton.forward_kinematics(pose);
+            arms.iter()
+                .filter(|(s, e, w)| {
+                    let [s, e, w] = [s, e, w].map(|j| world.point(*j, Vec3::ZERO));
+                    e.y - s.y > RAISED && w.y < e.y
+                })
+                .count()
+        })
+        .sum()
+}
+
+fn performed(avatar: &Avatar, sign: &SignInput) -> Animation {
+    let mut performer = Performer::new(avatar).expect("built-in avatar");
+    performer.perform(std::slice::from_ref(sign), &still())
+}
+
+/// NGT MAXIMA (a bent C at the eye) held its right elbow 28 cm over the shoulder for the
+/// whole sign (every ψ counted the wrist at the face as forearm in the head); VERZINNEN (an
+/// index nail at the forehead) 41 frames.
+#[test]
+fn a_hand_at_the_face_is_not_held_on_a_raised_elbow() {
+    for gloss in ["MAXIMA", "VERZINNEN"] {
+        let sign = ngt(gloss).remove(0);
+        for avatar in avatars() {
+            let frames = raised_frames(&avatar, &performed(&avatar, &sign));
+            assert_eq!(
+                frames, 0,
+                "{gloss} on {}: {frames} raised-elbow frames",
+                avatar.name
+            );
+        }
+    }
+}
+
+/// Over every tenth NGT sign on the default avatar (30 fps, no ambient motion): 137 of the
+/// 2,203 signs had a raised-elbow frame before, 43 now (docs/synthesis.md §9); of this sample
+/// 14 did before, 6 now, and at most 8 may.
+#[test]
+fn few_real_signs_raise_an_elbow_over_the_shoulder() {
+    let avatar = default_avatar();
+    let signs = perform_support::ngt_all();
+    let sample: Vec<_> = signs.iter().step_by(10).collect();
+    let raised: Vec<&str> = sample
+        .iter()
+        .filter(|sign| raised_frames(&avatar, &performed(&avatar, sign)) > 0)
+        .map(|sign| sign.spec.gloss.as_str())
+        .collect();
+    assert!(
+        raised.len() <= 8,
+        "{} of {} signs raise an elbow: {raised:?}",
+        raised.len(),
+        sample.len()
+    );
+}
