@@ -42,7 +42,7 @@ pub(super) struct Limb {
 pub struct Placer {
     dominant: Side,
     limbs: [Limb; 2],
-    environment: ArmEnvironment,
+    pub(super) environment: ArmEnvironment,
     shapes: ShapeCache,
     /// Recent postures' arm placements (interior: postures are placed through `&self`).
     placements: RefCell<Placements>,
@@ -326,6 +326,19 @@ impl Placer {
                 ));
             }
         }
+        if movable
+            && !(body_contact || contact)
+            && let Some((by, placed)) = self.turn_nudge(
+                side,
+                part.point,
+                rotation,
+                spot.target,
+                (swivel_offset, arm),
+            )
+        {
+            spot.target += by;
+            (swivel_offset, arm) = placed;
+        }
         let label = format!("{}; {}", spot.label, part.name);
         let state = HandState {
             side,
@@ -394,7 +407,7 @@ const CLEAR_ROUNDS: usize = 2;
 impl Placer {
     /// The elbow's swivel offset and the arm for `hand_point` at `target`, turned by
     /// `rotation` (a posture's solve, from no previous frame).
-    fn solve_placed(
+    pub(super) fn solve_placed(
         &self,
         side: Side,
         hand_point: Vec3,

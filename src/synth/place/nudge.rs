@@ -1,0 +1,162 @@
+//! A place out in space moved a little, within what its location means, to where the hand can
+//! be turned as notated (docs/synthesis.md §7, "Places nudged for the hand's turn").
+//!
+//! A location in neutral space or in front of a body site names a region, not a point: the
+//! neutral-space heights lie ≈ 15 cm apart on the default body, the columns ≈ 20 cm, the
+//! depths 8–11 cm. At the place itself the wrist often cannot turn the hand as notated,
+//! while a signer holds the hand a few centimetres off it and turns it exactly: NGT ALARM's
+//! index, up beside the shoulder, was 92° off there and is turned as notated 3 cm further
+//! forward and out. The
+//! search below moves the place by at most a third of the step to the neighbouring grid
+//! point, so the hand still reads as the notated location.
+
+use glam::{Quat, Vec3};
+
+use super::placer::Placer;
+use crate::synth::arm::ArmPose;
+use crate::synth::arm::solve::REACH_TOLERANCE;
+use crate::synth::side::Side;
+
+/// A hand turned no further than this from the notated rotation stays where it is (radians):
+/// 10°, below which a viewer does not see the difference.
+const NUDGE_FROM: f32 = 10.0_f32.to_radians();
+/// Step of the search (m).
+const NUDGE_STEP: f32 = 0.02;
+/// Furthest move along each body axis (m): up, down and sideways 4 cm, in depth 2 cm, each
+/// under a third of the step to the neighbouring grid point (heights ≈ 15 cm apart on the
+/// default body, columns ≈ 20 cm, depths 8–11 cm).
+const NUDGE_UP: f32 = 0.04;
+const NUDGE_SIDEWAYS: f32 = 0.04;
+const NUDGE_DEPTH: f32 = 0.02;
+/// Orientation error a metre of move is worth (rad/m): 4, i.e. moving 4 cm must turn the
+/// hand 9° closer.
+const NUDGE_COST: f32 = 4.0;
+/// A nudge is kept only when it turns the hand at least this much closer (radians): 5°.
+const NUDGE_GAIN: f32 = 5.0_f32.to_radians();
+/// How much deeper than before the forearm may run into the torso at a nudged place (m):
+/// 1 mm, so that a nudge never buys the turn with a forearm in the chest.
+const FOREARM_SLACK: f32 = 0.001;
+/// Rounds of the search: enough to reach the corners of the box from its centre.
+const NUDGE_ROUNDS: usize = 5;
+
+impl Placer {
+    /// A move of the `side` hand's place at `target` (with `hand_point` there, turned by
+    /// `rotation`, now `placed`) that lets the wrist turn the hand clearly closer to the
+    /// notated rotation, and the placement there; `None` when the hand is turned as notated,
+    /// or no nearby place does better. A place is taken only if the hand reaches it, the
+    /// wrist stays out of the torso, and neither the forearm nor (by the IK's own checks) the
+    /// rest of the arm runs into the body more than before.
+    pub(super) fn turn_nudge(
+        &self,
+        side: Side,
+        hand_point: Vec3,
+        rotation: Quat,
+        target: Vec3,
+        placed: (f32, ArmPose),
+    ) -> Option<(Vec3, (f32, ArmPose))> {
+        let error = placed.1.orientation_error;
+        if error.is_nan() || error <= NUDGE_FROM {
+            return None;
+        }
+        let body = self.limb(side).rig.body;
+        let outward = match side {
+            Side::Right => -body.left,
+            Side::Left => body.left,
+        };
+        // Mirrored hands search in mirrored order, so symmetric signs stay symmetric.
+        let moves = [
+            body.up,
+            -body.up,
+            body.forward,
+            -body.forward,
+            outward,
+            -outward,
+        ];
+        let within = |offset: Vec3| {
+            offset.dot(body.up).abs() <= NUDGE_UP + 1e-4
+                && offset.dot(body.forward).abs() <= NUDGE_DEPTH + 1e-4
+                && offset.dot(outward).abs() <= NUDGE_SIDEWAYS + 1e-4
+        };
+        let rig = &self.limb(side).rig;
+        let forearm_depth = |arm: &ArmPose| {
+            self.environment.torso.map_or(0.0, |torso| {
+                (rig.forearm_radius - torso.segment_distance(arm.elbow, arm.wrist)).max(0.0)
+            })
+        };
+        let acceptable = |arm: &ArmPose, at: Vec3| {
+            (arm.wrist + arm.hand_rotation * hand_point).distance(at) <= REACH_TOLERANCE
+                && self.wrist_push(side, arm.wrist) == Vec3::ZERO
+                && forearm_depth(arm) <= forearm_depth(&placed.1) + FOREARM_SLACK
+                && (placed.1.constraints_violated || !arm.constraints_violated)
+        };
+        let cost =
+            |offset: Vec3, arm: &ArmPose| arm.orientation_error + NUDGE_COST * offset.length();
+        let mut best = (Vec3::ZERO, placed);
+        let mut best_cost = cost(Vec3::ZERO, &placed.1);
+        for _ in 0..NUDGE_ROUNDS {
+            let centre = best.0;
+            let mut improved = false;
+            for axis in moves {
+                let offset = centre + axis * NUDGE_STEP;
+                if !within(offset) {
+                    continue;
+                }
+                let candidate = self.solve_placed(side, hand_point, target + offset, rotation);
+                if !acceptable(&candidate.1, target + offset) {
+                    continue;
+                }
+                let candidate_cost = cost(offset, &candidate.1);
+                if candidate_cost < best_cost {
+                    (best, best_cost, improved) = ((offset, candidate), candidate_cost, true);
+                }
+            }
+            if !improved {
+                break;
+            }
+        }
+        let gain = error - best.1.1.orientation_error;
+        (best.0 != Vec3::ZERO && gain >= NUDGE_GAIN).then_some(best)
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::avatar::default_avatar;
+
+    /// Over a grid of places in front of the body and of hand turns: every nudge stays in
+    /// its box, reaches its place and turns the hand at least `NUDGE_GAIN` closer; and some
+    /// places are nudged (else the test would prove nothing).
+    #[test]
+    fn nudges_stay_within_the_location_and_pay_for_themselves() {
+        let avatar = default_avatar();
+        let placer = Placer::new(&avatar, Side::Right).expect("rig");
+        let rig = &placer.limb(Side::Right).rig;
+        let body = rig.body;
+        let mut nudged = 0;
+        for (up, forward, across) in [(-0.25, 0.3, 0.0), (0.0, 0.25, -0.15), (0.05, 0.2, 0.05)] {
+            let target = rig.shoulder + body.up * up + body.forward * forward + body.left * across;
+            for step in 0..12 {
+                let angle = step as f32 * 0.5;
+                let rotation = Quat::from_axis_angle(
+                    Vec3::new(angle.cos(), angle.sin(), 0.5).normalize(),
+                    angle,
+                );
+                let placed = placer.solve_placed(Side::Right, Vec3::ZERO, target, rotation);
+                let Some((by, moved)) =
+                    placer.turn_nudge(Side::Right, Vec3::ZERO, rotation, target, placed)
+                else {
+                    continue;
+                };
+                nudged += 1;
+                assert!(by.dot(body.up).abs() <= NUDGE_UP + 1e-3, "{by}");
+                assert!(by.dot(body.forward).abs() <= NUDGE_DEPTH + 1e-3, "{by}");
+                assert!(by.dot(body.left).abs() <= NUDGE_SIDEWAYS + 1e-3, "{by}");
+                assert!(moved.1.wrist.distance(target + by) <= REACH_TOLERANCE);
+                let gain = placed.1.orientation_error - moved.1.orientation_error;
+                assert!(gain >= NUDGE_GAIN, "{}°", gain.to_degrees());
+            }
+        }
+        assert!(nudged > 0, "no place was nudged");
+    }
+}
