@@ -5,7 +5,7 @@
 
 mod perform_support;
 
-use perform_support::{avatars, ngt, still};
+use perform_support::{avatars, joint, ngt, still};
 use signloom::avatar::Side;
 use signloom::metrics::report;
 use signloom::metrics::report::collisions::BodyPair;
@@ -49,6 +49,39 @@ fn hands_meeting_in_front_of_the_chest_keep_the_forearms_out_of_it() {
                     depth <= PENETRATION_TOLERANCE,
                     "{gloss} on {avatar}: {side:?} forearm {:.1} mm in the torso",
                     depth * 1e3
+                );
+            }
+        }
+    }
+}
+
+/// NGT VAREN: the middle fingertips meet close to the chest with the fingers forward, so the
+/// wrists lie a hand's length behind the tips, behind the torso's axis. The place was moved
+/// out along the torso's normal at the wrist, which there points backward: the hands came out
+/// through the back (wrists 12 cm behind the shoulders). They are moved out on the side of
+/// the place, the front, and stay in front of the chest.
+#[test]
+fn hands_whose_wrists_are_turned_into_the_chest_are_moved_out_in_front() {
+    let sign = ngt("VAREN").remove(0);
+    for avatar in avatars() {
+        let mut performer = Performer::new(&avatar).expect("built-in avatar");
+        let animation = performer.perform(std::slice::from_ref(&sign), &still());
+        assert!(!animation.targets.is_empty(), "no target");
+        for mark in &animation.targets {
+            let pose = &animation.frames()[animation.nearest_frame(mark.time)];
+            let world = avatar.skeleton.forward_kinematics(pose);
+            for (shoulder, wrist) in [
+                ("r_shoulder", "r_radiocarpal"),
+                ("l_shoulder", "l_radiocarpal"),
+            ] {
+                let at = |name: &str| world.point(joint(&avatar, name), glam::Vec3::ZERO);
+                let ahead = at(wrist).z - at(shoulder).z;
+                assert!(
+                    ahead > 0.10,
+                    "{} at {:.2} s: {wrist} {:.0} mm in front of the shoulder",
+                    avatar.name,
+                    mark.time,
+                    ahead * 1e3
                 );
             }
         }

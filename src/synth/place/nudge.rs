@@ -85,7 +85,7 @@ impl Placer {
         };
         let acceptable = |arm: &ArmPose, at: Vec3| {
             (arm.wrist + arm.hand_rotation * hand_point).distance(at) <= REACH_TOLERANCE
-                && self.wrist_push(side, arm.wrist) == Vec3::ZERO
+                && self.wrist_push(side, arm.wrist, at) == Vec3::ZERO
                 && forearm_depth(arm) <= forearm_depth(&placed.1) + FOREARM_SLACK
                 && (placed.1.constraints_violated || !arm.constraints_violated)
         };

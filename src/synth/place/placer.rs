@@ -305,7 +305,7 @@ impl Placer {
             }
             let start = spot.target;
             for _ in 0..CLEAR_ROUNDS {
-                let push = self.wrist_push(side, arm.wrist);
+                let push = self.wrist_push(side, arm.wrist, spot.target);
                 if push == Vec3::ZERO {
                     break;
                 }
@@ -503,22 +503,34 @@ impl Placer {
         rig.body.forward * d
     }
 
-    /// How far and which way the wrist of the `side` hand at `wrist` must move to keep the
-    /// IK's clearance from the torso proxy (zero when it does): along the proxy's normal at
-    /// the wrist.
-    pub(super) fn wrist_push(&self, side: Side, wrist: Vec3) -> Vec3 {
+    /// How far and which way the wrist of the `side` hand at `wrist`, its part wanted at
+    /// `place`, must move to keep the IK's clearance from the torso proxy (zero when it does):
+    /// out on the side of the place, along the proxy's normal there. The wrist's own side of
+    /// the axis would be wrong when the hand's turn puts it behind the axis: NGT VAREN's
+    /// fingertips meet at the chest with the fingers forward, the wrists 19 cm back, and the
+    /// hands were pushed out through the back.
+    pub(super) fn wrist_push(&self, side: Side, wrist: Vec3, place: Vec3) -> Vec3 {
         let limb = self.limb(side);
         let Some(torso) = self.environment.torso else {
             return Vec3::ZERO;
         };
-        let (_, axis) = crate::metrics::capsule::closest_point_on_segment(wrist, torso.a, torso.b);
-        let out = wrist - axis;
+        let nearest_axis =
+            |p: Vec3| crate::metrics::capsule::closest_point_on_segment(p, torso.a, torso.b).1;
+        let from_axis = wrist - nearest_axis(wrist);
         let wanted = torso.radius + limb.wrist_radius + self.environment.clearance;
-        let depth = wanted - out.length();
-        if depth <= 0.0 {
+        // Outside the clearance (or a wrist that is not finite): nothing to move.
+        let distance = from_axis.length();
+        if distance.is_nan() || distance >= wanted {
             return Vec3::ZERO;
         }
-        out.try_normalize().unwrap_or(limb.rig.body.forward) * depth
+        let out = (place - nearest_axis(place))
+            .try_normalize()
+            .or_else(|| from_axis.try_normalize())
+            .unwrap_or(limb.rig.body.forward);
+        // The smallest d ≥ 0 with |from_axis + out·d| = wanted.
+        let along = from_axis.dot(out);
+        let d = -along + (along * along - from_axis.length_squared() + wanted * wanted).sqrt();
+        out * d
     }
 }
 

@@ -219,7 +219,7 @@ fn place_second(
     }
     let start = first.target;
     for _ in 0..PAIR_CLEAR_ROUNDS {
-        let push = placer.wrist_push(side, placed.arm.wrist);
+        let push = placer.wrist_push(side, placed.arm.wrist, placed.target);
         if push == Vec3::ZERO {
             break;
         }
