@@ -12,6 +12,7 @@
 
 use glam::{Quat, Vec3};
 
+use super::hand_point::{PointRequest, place_hand_point_from};
 use super::placer::Placer;
 use crate::synth::arm::ArmPose;
 use crate::synth::arm::solve::REACH_TOLERANCE;
@@ -20,9 +21,7 @@ use crate::synth::side::Side;
 /// A hand turned no further than this from the notated rotation stays where it is (radians):
 /// 10°, below which a viewer does not see the difference.
 const NUDGE_FROM: f32 = 10.0_f32.to_radians();
-/// Step of the search (m).
-const NUDGE_STEP: f32 = 0.02;
-/// Furthest move along each body axis (m): up, down and sideways 4 cm, in depth 2 cm, each
+/// Move along each body axis (m): up, down and sideways 4 cm, in depth 2 cm, each
 /// under a third of the step to the neighbouring grid point (heights ≈ 15 cm apart on the
 /// default body, columns ≈ 20 cm, depths 8–11 cm).
 const NUDGE_UP: f32 = 0.04;
@@ -36,8 +35,6 @@ const NUDGE_GAIN: f32 = 5.0_f32.to_radians();
 /// How much deeper than before the forearm may run into the torso at a nudged place (m):
 /// 1 mm, so that a nudge never buys the turn with a forearm in the chest.
 const FOREARM_SLACK: f32 = 0.001;
-/// Rounds of the search: enough to reach the corners of the box from its centre.
-const NUDGE_ROUNDS: usize = 5;
 
 impl Placer {
     /// A move of the `side` hand's place at `target` (with `hand_point` there, turned by
@@ -63,20 +60,13 @@ impl Placer {
             Side::Right => -body.left,
             Side::Left => body.left,
         };
-        // Mirrored hands search in mirrored order, so symmetric signs stay symmetric.
-        let moves = [
-            body.up,
-            -body.up,
-            body.forward,
-            -body.forward,
-            outward,
-            -outward,
+        // The body axes with the furthest move along each; mirrored hands search in mirrored
+        // order, so symmetric signs stay symmetric.
+        let axes = [
+            (body.up, NUDGE_UP),
+            (body.forward, NUDGE_DEPTH),
+            (outward, NUDGE_SIDEWAYS),
         ];
-        let within = |offset: Vec3| {
-            offset.dot(body.up).abs() <= NUDGE_UP + 1e-4
-                && offset.dot(body.forward).abs() <= NUDGE_DEPTH + 1e-4
-                && offset.dot(outward).abs() <= NUDGE_SIDEWAYS + 1e-4
-        };
         let rig = &self.limb(side).rig;
         let forearm_depth = |arm: &ArmPose| {
             self.environment.torso.map_or(0.0, |torso| {
@@ -91,28 +81,53 @@ impl Placer {
         };
         let cost =
             |offset: Vec3, arm: &ArmPose| arm.orientation_error + NUDGE_COST * offset.length();
+        // Each candidate is solved with the place's own elbow offset (one placement, no swivel
+        // scan: a few centimetres change the arm little), the winner again in full.
+        let quick = |at: Vec3| {
+            let request = PointRequest {
+                hand_point,
+                target: at,
+                hand_rotation: rotation,
+                swivel_offset: placed.0,
+            };
+            (
+                placed.0,
+                place_hand_point_from(rig, &self.environment, &request, None),
+            )
+        };
+        // Coordinate descent over the box's corners, edge midpoints and face centres: each
+        // round sets one axis to either end of its range, from the best place so far.
         let mut best = (Vec3::ZERO, placed);
         let mut best_cost = cost(Vec3::ZERO, &placed.1);
-        for _ in 0..NUDGE_ROUNDS {
+        for _ in 0..axes.len() {
             let centre = best.0;
             let mut improved = false;
-            for axis in moves {
-                let offset = centre + axis * NUDGE_STEP;
-                if !within(offset) {
-                    continue;
-                }
-                let candidate = self.solve_placed(side, hand_point, target + offset, rotation);
-                if !acceptable(&candidate.1, target + offset) {
-                    continue;
-                }
-                let candidate_cost = cost(offset, &candidate.1);
-                if candidate_cost < best_cost {
-                    (best, best_cost, improved) = ((offset, candidate), candidate_cost, true);
+            for (axis, extent) in axes {
+                for end in [extent, -extent] {
+                    let offset = centre + axis * (end - centre.dot(axis));
+                    if offset == centre {
+                        continue;
+                    }
+                    let candidate = quick(target + offset);
+                    if !acceptable(&candidate.1, target + offset) {
+                        continue;
+                    }
+                    let candidate_cost = cost(offset, &candidate.1);
+                    if candidate_cost < best_cost {
+                        (best, best_cost, improved) = ((offset, candidate), candidate_cost, true);
+                    }
                 }
             }
             if !improved {
                 break;
             }
+        }
+        if best.0 == Vec3::ZERO {
+            return None;
+        }
+        let full = self.solve_placed(side, hand_point, target + best.0, rotation);
+        if acceptable(&full.1, target + best.0) && cost(best.0, &full.1) < cost(best.0, &best.1.1) {
+            best.1 = full;
         }
         let gain = error - best.1.1.orientation_error;
         (best.0 != Vec3::ZERO && gain >= NUDGE_GAIN).then_some(best)
