@@ -13,6 +13,7 @@
 use glam::{Quat, Vec3};
 
 use super::hand_point::{PointRequest, place_hand_point_from};
+use super::placements::Key;
 use super::placer::Placer;
 use crate::synth::arm::ArmPose;
 use crate::synth::arm::solve::REACH_TOLERANCE;
@@ -36,13 +37,12 @@ const NUDGE_GAIN: f32 = 5.0_f32.to_radians();
 /// 1 mm, so that a nudge never buys the turn with a forearm in the chest.
 const FOREARM_SLACK: f32 = 0.001;
 
+/// A nudge: the move and the placement there.
+pub(super) type Nudge = (Vec3, (f32, ArmPose));
+
 impl Placer {
-    /// A move of the `side` hand's place at `target` (with `hand_point` there, turned by
-    /// `rotation`, now `placed`) that lets the wrist turn the hand clearly closer to the
-    /// notated rotation, and the placement there; `None` when the hand is turned as notated,
-    /// or no nearby place does better. A place is taken only if the hand reaches it, the
-    /// wrist stays out of the torso, and neither the forearm nor (by the IK's own checks) the
-    /// rest of the arm runs into the body more than before.
+    /// [`Placer::search_nudge`], kept for the next time the same place is asked (the
+    /// editor re-places every posture on every keystroke).
     pub(super) fn turn_nudge(
         &self,
         side: Side,
@@ -50,7 +50,27 @@ impl Placer {
         rotation: Quat,
         target: Vec3,
         placed: (f32, ArmPose),
-    ) -> Option<(Vec3, (f32, ArmPose))> {
+    ) -> Option<Nudge> {
+        let key = Key::new(side, hand_point, target, rotation);
+        self.nudges.borrow_mut().get_or_insert_with(key, || {
+            self.search_nudge(side, hand_point, rotation, target, placed)
+        })
+    }
+
+    /// A move of the `side` hand's place at `target` (with `hand_point` there, turned by
+    /// `rotation`, now `placed`) that lets the wrist turn the hand clearly closer to the
+    /// notated rotation, and the placement there; `None` when the hand is turned as notated,
+    /// or no nearby place does better. A place is taken only if the hand reaches it, the
+    /// wrist stays out of the torso, and neither the forearm nor (by the IK's own checks) the
+    /// rest of the arm runs into the body more than before.
+    fn search_nudge(
+        &self,
+        side: Side,
+        hand_point: Vec3,
+        rotation: Quat,
+        target: Vec3,
+        placed: (f32, ArmPose),
+    ) -> Option<Nudge> {
         let error = placed.1.orientation_error;
         if error.is_nan() || error <= NUDGE_FROM {
             return None;
@@ -173,5 +193,25 @@ mod tests {
             }
         }
         assert!(nudged > 0, "no place was nudged");
+    }
+
+    /// A place asked again gets the kept answer, bit for bit, without a new search.
+    #[test]
+    fn a_place_asked_again_gets_the_kept_nudge() {
+        let avatar = default_avatar();
+        let placer = Placer::new(&avatar, Side::Right).expect("rig");
+        let rig = &placer.limb(Side::Right).rig;
+        let target = rig.shoulder + rig.body.forward * 0.25 + rig.body.up * 0.05;
+        let rotation = Quat::from_rotation_x(-1.2);
+        let placed = placer.solve_placed(Side::Right, Vec3::ZERO, target, rotation);
+        let first = placer.turn_nudge(Side::Right, Vec3::ZERO, rotation, target, placed);
+        let kept = placer.nudges.borrow().count();
+        let again = placer.turn_nudge(Side::Right, Vec3::ZERO, rotation, target, placed);
+        assert_eq!(first, again);
+        assert_eq!(placer.nudges.borrow().count(), kept);
+        let moved = target + rig.body.up * 0.01;
+        let placed = placer.solve_placed(Side::Right, Vec3::ZERO, moved, rotation);
+        placer.turn_nudge(Side::Right, Vec3::ZERO, rotation, moved, placed);
+        assert_eq!(placer.nudges.borrow().count(), kept + 1);
     }
 }

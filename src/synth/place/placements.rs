@@ -1,19 +1,18 @@
-//! The arm placements of recent postures, kept by the placer between performances: the
+//! The answers to recent placement requests, kept by the placer between performances: the
 //! editor re-performs the whole input on every keystroke, and every posture but the one
 //! being edited is placed exactly as before. A placement (the elbow's wrist-friendly swivel
-//! offset, found by a swivel scan of ~30 arm solves, and the arm it gives) depends only on
-//! the arm, its surroundings (both fixed for a placer) and the request, so a request seen
-//! again, bit for bit, gets the same answer back without the search.
+//! offset, found by a swivel scan of ~30 arm solves, and the arm it gives) and a place's
+//! nudge for the hand's turn (`nudge.rs`, a dozen more solves) depend only on the arm, its
+//! surroundings (both fixed for a placer) and the request, so a request seen again, bit for
+//! bit, gets the same answer back without the search.
 
 use std::collections::VecDeque;
 
 use glam::{Quat, Vec3};
 
-use super::hand_point::{PointRequest, place_hand_point_from, wrist_friendly_offset};
 use crate::synth::Side;
-use crate::synth::arm::{ArmEnvironment, ArmPose, ArmRig};
 
-/// How many placements are kept: a few dozen postures cover a long phrase; the oldest go
+/// How many answers are kept: a few dozen postures cover a long phrase; the oldest go
 /// first.
 const CAPACITY: usize = 64;
 
@@ -21,13 +20,13 @@ const CAPACITY: usize = 64;
 /// by their bits (equal requests, equal answers; no tolerance that could return another
 /// posture's arm).
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
-struct Key {
+pub struct Key {
     side: Side,
     bits: [u32; 10],
 }
 
 impl Key {
-    fn new(side: Side, hand_point: Vec3, target: Vec3, rotation: Quat) -> Key {
+    pub fn new(side: Side, hand_point: Vec3, target: Vec3, rotation: Quat) -> Key {
         let mut bits = [0; 10];
         let values = hand_point
             .to_array()
@@ -41,47 +40,36 @@ impl Key {
     }
 }
 
-/// Recent placements, oldest first.
-#[derive(Clone, Debug, Default)]
-pub struct Placements {
-    entries: VecDeque<(Key, (f32, ArmPose))>,
+/// Recent answers, oldest first.
+#[derive(Clone, Debug)]
+pub struct Recent<V> {
+    entries: VecDeque<(Key, V)>,
 }
 
-impl Placements {
-    /// The swivel offset and arm that place `hand_point` on `target` with the hand turned by
-    /// `rotation` (see [`wrist_friendly_offset`] and [`place_hand_point_from`]), from the
-    /// kept placements when this request was seen before.
-    pub fn place(
-        &mut self,
-        rig: &ArmRig,
-        environment: &ArmEnvironment,
-        hand_point: Vec3,
-        target: Vec3,
-        rotation: Quat,
-    ) -> (f32, ArmPose) {
-        let key = Key::new(rig.side, hand_point, target, rotation);
-        if let Some((_, placed)) = self.entries.iter().find(|(k, _)| *k == key) {
-            return *placed;
+impl<V> Default for Recent<V> {
+    fn default() -> Self {
+        Recent {
+            entries: VecDeque::new(),
         }
-        let swivel_offset = wrist_friendly_offset(rig, environment, hand_point, target, rotation);
-        let request = PointRequest {
-            hand_point,
-            target,
-            hand_rotation: rotation,
-            swivel_offset,
-        };
-        let placed = (
-            swivel_offset,
-            place_hand_point_from(rig, environment, &request, None),
-        );
+    }
+}
+
+impl<V: Copy> Recent<V> {
+    /// The answer kept for `key`, else `compute`'s, kept for the next time (the oldest
+    /// answer goes when the cache is full).
+    pub fn get_or_insert_with(&mut self, key: Key, compute: impl FnOnce() -> V) -> V {
+        if let Some((_, answer)) = self.entries.iter().find(|(k, _)| *k == key) {
+            return *answer;
+        }
+        let answer = compute();
         if self.entries.len() == CAPACITY {
             self.entries.pop_front();
         }
-        self.entries.push_back((key, placed));
-        placed
+        self.entries.push_back((key, answer));
+        answer
     }
 
-    /// How many placements are kept.
+    /// How many answers are kept.
     pub fn count(&self) -> usize {
         self.entries.len()
     }

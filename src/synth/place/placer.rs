@@ -6,10 +6,11 @@ use glam::{Quat, Vec3};
 
 use super::config::{self, Mirror};
 use super::hand_frames::{HandFrames, HandJoints};
-use super::hand_point::{PointRequest, place_hand_point_from};
+use super::hand_point::{PointRequest, place_hand_point_from, wrist_friendly_offset};
+use super::nudge::Nudge;
 use super::orient::{self, OrientationDefaults};
 use super::parts::HandPart;
-use super::placements::Placements;
+use super::placements::{Key, Recent};
 use super::posture::write_arm;
 use super::shapes::{ShapeCache, ShapeRequest, unperformed};
 use super::state::{HandState, PlaceWarning, ResolvedPosture};
@@ -45,7 +46,9 @@ pub struct Placer {
     pub(super) environment: ArmEnvironment,
     shapes: ShapeCache,
     /// Recent postures' arm placements (interior: postures are placed through `&self`).
-    placements: RefCell<Placements>,
+    placements: RefCell<Recent<(f32, ArmPose)>>,
+    /// Recent places' nudges for the hand's turn (`nudge.rs`), the same way.
+    pub(super) nudges: RefCell<Recent<Option<Nudge>>>,
     pub(super) names: Vec<(String, NamedPlace)>,
 }
 
@@ -100,6 +103,7 @@ impl Placer {
             environment: arm_environment(avatar),
             shapes: ShapeCache::default(),
             placements: RefCell::default(),
+            nudges: RefCell::default(),
             names: Vec::new(),
         })
     }
@@ -415,13 +419,19 @@ impl Placer {
         rotation: Quat,
     ) -> (f32, ArmPose) {
         let limb = self.limb(side);
-        self.placements.borrow_mut().place(
-            &limb.rig,
-            &self.environment,
-            hand_point,
-            target,
-            rotation,
-        )
+        let key = Key::new(side, hand_point, target, rotation);
+        self.placements.borrow_mut().get_or_insert_with(key, || {
+            let swivel_offset =
+                wrist_friendly_offset(&limb.rig, &self.environment, hand_point, target, rotation);
+            let request = PointRequest {
+                hand_point,
+                target,
+                hand_rotation: rotation,
+                swivel_offset,
+            };
+            let arm = place_hand_point_from(&limb.rig, &self.environment, &request, None);
+            (swivel_offset, arm)
+        })
     }
 
     /// How many arm placements are kept for the next performance.
