@@ -88,6 +88,28 @@ fn hands_whose_wrists_are_turned_into_the_chest_are_moved_out_in_front() {
     }
 }
 
+/// Movements that run toward the body from their place stop at it (docs/synthesis.md §8,
+/// "The wrist kept out of the torso"). Before, on the default avatar without ambient motion,
+/// NGT WASMACHINE's right forearm went 102 mm and its hand 86 mm into the torso after the
+/// sign's target, VISSEN's 83 and 75 mm, PARK's forearm 33 mm.
+#[test]
+fn a_movement_toward_the_body_stops_at_it() {
+    for gloss in ["PARK", "WASMACHINE", "VISSEN"] {
+        for side in Side::BOTH {
+            for pair in [BodyPair::ForearmTorso(side), BodyPair::HandTorso(side)] {
+                for (avatar, depth) in deepest(gloss, pair) {
+                    assert!(
+                        depth <= PENETRATION_TOLERANCE,
+                        "{gloss} on {avatar}: {} {:.1} mm deep",
+                        pair.describe(),
+                        depth * 1e3
+                    );
+                }
+            }
+        }
+    }
+}
+
 /// "Between the shoulders and the chest, close" (NGT ACHTERUITGAAN-AM{GEZONDHEID}) and
 /// "between the chin and the chin left, touch" (AFSPREKEN): the midpoint of the two sites lies
 /// inside the body; the target is on the skin point over it, so the target itself is within

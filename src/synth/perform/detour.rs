@@ -53,6 +53,33 @@ impl KeepOut {
         ((self.zone.radius - away.length()).max(0.0), direction)
     }
 
+    /// How far `point` lies inside the zone (m; 0 outside).
+    pub fn depth(&self, point: Vec3) -> f32 {
+        self.intrusion(point).0
+    }
+
+    /// The zone's outward normal at `point` (forward on the axis itself).
+    pub fn outward(&self, point: Vec3) -> Vec3 {
+        self.intrusion(point).1
+    }
+
+    /// The move along `out` (a unit vector pointing out of the zone) that brings a wrist at
+    /// `wrist` no deeper into the zone than `allowed` (m); zero when it is not deeper or
+    /// cannot be measured.
+    pub fn push_out(&self, wrist: Vec3, out: Vec3, allowed: f32) -> Vec3 {
+        let closest = closest_points_on_segments(wrist, wrist, self.zone.a, self.zone.b);
+        let from_axis = wrist - closest.on_second;
+        let reach = self.zone.radius - allowed.max(0.0);
+        let distance = from_axis.length();
+        if !out.is_finite() || distance.is_nan() || distance >= reach {
+            return Vec3::ZERO;
+        }
+        // The smallest d ≥ 0 with |from_axis + out·d| = reach.
+        let along = from_axis.dot(out);
+        let d = -along + (along * along - distance * distance + reach * reach).sqrt();
+        out * d
+    }
+
     /// The bow (peak displacement, reached half-way) that keeps the straight wrist path from
     /// `from` to `to` out of the zone, beyond what its ends already intrude; zero when the
     /// path is clear or cannot be measured.

@@ -7,6 +7,7 @@ use glam::{Quat, Vec3};
 
 use super::ambient::Ambient;
 use super::channels::{ChannelDynamics, HandChannels};
+use super::clearance::Clearance;
 use super::continuity::ArmContinuity;
 use super::detour::KeepOut;
 use super::feedforward::fed_reference;
@@ -155,17 +156,21 @@ impl Performer {
             chains: [&self.hands[0].chain, &self.hands[1].chain],
             rest: [self.hands[0].rest, self.hands[1].rest],
             sizes: self.sizes,
-            // The wrist end of the forearm is what a transition brings near the torso: its
-            // radius there is the avatar's forearm's at the wrist.
-            keep_out: [&self.hands[0], &self.hands[1]].map(|hand| {
-                let wrist_radius = forearm_wrist_radius(&self.avatar, hand.side)
-                    .unwrap_or(hand.rig.forearm_radius);
-                self.environment
-                    .torso
-                    .map(|torso| KeepOut::new(&torso, wrist_radius, self.environment.clearance))
-            }),
+            keep_out: [0, 1].map(|k| self.keep_out(k)),
         };
         build_score(&context, source, signs, options)
+    }
+
+    /// The zone hand `k`'s wrist keeps out of: the wrist end of the forearm is what a
+    /// transition or a movement brings near the torso, and its radius there is the avatar's
+    /// forearm's at the wrist.
+    fn keep_out(&self, k: usize) -> Option<KeepOut> {
+        let hand = &self.hands[k];
+        let wrist_radius =
+            forearm_wrist_radius(&self.avatar, hand.side).unwrap_or(hand.rig.forearm_radius);
+        self.environment
+            .torso
+            .map(|torso| KeepOut::new(&torso, wrist_radius, self.environment.clearance))
     }
 
     /// Perform `signs` with postures resolved by `source`.
@@ -219,6 +224,15 @@ impl Performer {
             times.sort_by(f32::total_cmp);
             times
         });
+        let clearance: [Clearance; 2] = [0, 1].map(|k| {
+            let hand = &self.hands[k];
+            Clearance::new(
+                self.keep_out(k),
+                &hand.chain,
+                score.hand(hand.side),
+                &target_times[k],
+            )
+        });
         // How far each hand's wrist moved into this frame (m): a hand passing a target
         // quickly can only be sampled within half of that of it.
         let mut travel = [0.0f32; 2];
@@ -245,7 +259,7 @@ impl Performer {
                 let pinned = now.wrist + now.rotation * offset;
                 let request = PointRequest {
                     hand_point: offset,
-                    target: pinned,
+                    target: pinned + clearance[k].push(t, now.wrist),
                     hand_rotation: now.rotation,
                     swivel_offset: now.swivel_offset,
                 };

@@ -1,0 +1,179 @@
+//! The wrist kept out of the torso along movements, frame by frame. The placer moves places
+//! out of the torso (docs/synthesis.md §7) and transitions bow around it (`detour.rs`), but a
+//! movement is a path from its place: NGT STUDENT moves the flat hand "in", toward the body,
+//! a big step from a place close to the chest, and the arm went 15 cm into the torso. A
+//! signer's hand stops at the body. So each frame the wrist is moved out of the keep-out zone
+//! (the IK's torso grown by the forearm's radius at the wrist and the clearance) as far as it
+//! is deeper than the hand's target moments allow, along the zone's normal at the place of the
+//! target the hand comes from (the first target before it): a hand moving into the chest stays
+//! in front of it instead of sliding round its side. A target whose wrist is inside (a
+//! fingertip touching the chin with the fingers up) keeps that depth at its moment, and the
+//! allowance runs linearly between consecutive targets, so a touch and a brushing along the
+//! body are performed as placed.
+
+use glam::Vec3;
+
+use super::detour::KeepOut;
+use super::hand_point::HandChain;
+use super::timeline::HandTimeline;
+
+/// After a hand's last target moment its depth is allowed this long (s), as the hand holds
+/// there, and then fades out over [`FADE`]: a hold is part of the target.
+const HOLD: f32 = 0.3;
+/// Before a hand's first target moment and after the hold of its last, the allowance fades
+/// in or out over this time (s).
+const FADE: f32 = 0.3;
+
+/// A target moment as the clearance sees it.
+#[derive(Clone, Copy, Debug, PartialEq)]
+struct Moment {
+    time: f32,
+    /// How deep the wrist is in the zone there (m).
+    depth: f32,
+    /// The zone's outward normal at the hand part's place.
+    out: Vec3,
+}
+
+/// One hand's keep-out zone and its target moments.
+#[derive(Clone, Debug, PartialEq)]
+pub struct Clearance {
+    keep_out: Option<KeepOut>,
+    /// In time order.
+    moments: Vec<Moment>,
+}
+
+impl Clearance {
+    /// The clearance of a hand with `keep_out` (none: nothing is checked) and joints `chain`
+    /// along `timeline`, whose target moments are at `times`.
+    pub fn new(
+        keep_out: Option<KeepOut>,
+        chain: &HandChain,
+        timeline: &HandTimeline,
+        times: &[f32],
+    ) -> Clearance {
+        let mut moments: Vec<Moment> = keep_out
+            .map(|zone| {
+                times
+                    .iter()
+                    .map(|&time| {
+                        let reference = timeline.eval(time);
+                        let part = reference.wrist
+                            + reference.rotation * chain.pinned(&reference.part, &reference.shape);
+                        Moment {
+                            time,
+                            depth: zone.depth(reference.wrist),
+                            out: zone.outward(part),
+                        }
+                    })
+                    .collect()
+            })
+            .unwrap_or_default();
+        moments.sort_by(|a, b| a.time.total_cmp(&b.time));
+        Clearance { keep_out, moments }
+    }
+
+    /// How deep in the zone the wrist may be at `t` (m).
+    pub fn allowed(&self, t: f32) -> f32 {
+        let (Some(first), Some(last)) = (self.moments.first(), self.moments.last()) else {
+            return 0.0;
+        };
+        if t <= first.time {
+            return first.depth * ramp((t - (first.time - FADE)) / FADE);
+        }
+        if t >= last.time {
+            return last.depth * ramp(1.0 - (t - last.time - HOLD) / FADE);
+        }
+        let next = self.moments.partition_point(|m| m.time <= t);
+        let (from, to) = (self.moments[next - 1], self.moments[next]);
+        let s = if to.time > from.time {
+            (t - from.time) / (to.time - from.time)
+        } else {
+            1.0
+        };
+        from.depth + (to.depth - from.depth) * s
+    }
+
+    /// The move that takes the wrist at `wrist` out of the zone to the depth allowed at `t`,
+    /// along the normal at the place of the target the hand comes from (zero when it is not
+    /// deeper; a hand without target moments goes out along the normal at `wrist`).
+    pub fn push(&self, t: f32, wrist: Vec3) -> Vec3 {
+        let Some(zone) = &self.keep_out else {
+            return Vec3::ZERO;
+        };
+        let from = self.moments.partition_point(|m| m.time <= t);
+        let out = match self.moments.get(from.saturating_sub(1)) {
+            Some(moment) => moment.out,
+            None => zone.outward(wrist),
+        };
+        zone.push_out(wrist, out, self.allowed(t))
+    }
+}
+
+/// 0 below 0, 1 above 1, linear between.
+fn ramp(x: f32) -> f32 {
+    x.clamp(0.0, 1.0)
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::metrics::Capsule;
+
+    fn zone() -> KeepOut {
+        KeepOut::new(
+            &Capsule::new(Vec3::new(0.0, 1.0, 0.0), Vec3::new(0.0, 1.5, 0.0), 0.15),
+            0.03,
+            0.01,
+        )
+    }
+
+    fn clearance(moments: &[(f32, f32)]) -> Clearance {
+        Clearance {
+            keep_out: Some(zone()),
+            moments: moments
+                .iter()
+                .map(|&(time, depth)| Moment {
+                    time,
+                    depth,
+                    out: Vec3::Z,
+                })
+                .collect(),
+        }
+    }
+
+    #[test]
+    fn the_allowance_runs_between_target_moments_and_fades_outside_them() {
+        let c = clearance(&[(1.0, 0.02), (2.0, 0.04)]);
+        assert_eq!(c.allowed(1.0), 0.02);
+        assert!((c.allowed(1.5) - 0.03).abs() < 1e-6);
+        assert_eq!(c.allowed(2.0 + HOLD), 0.04);
+        assert!((c.allowed(2.0 + HOLD + FADE / 2.0) - 0.02).abs() < 1e-6);
+        assert!(c.allowed(2.0 + HOLD + FADE).abs() < 1e-6);
+        assert!((c.allowed(1.0 - FADE / 2.0) - 0.01).abs() < 1e-6);
+        assert_eq!(c.allowed(0.0), 0.0);
+        assert_eq!(clearance(&[]).allowed(1.0), 0.0);
+    }
+
+    #[test]
+    fn a_wrist_deeper_than_allowed_is_taken_out_along_its_target_s_normal() {
+        // The target's place faces forward (+Z); the zone reaches 0.19 m from the axis.
+        let c = clearance(&[(0.5, 0.0)]);
+        let wrist = Vec3::new(0.0, 1.2, 0.05);
+        let moved = wrist + c.push(1.0, wrist);
+        assert!(
+            (moved - Vec3::new(0.0, 1.2, 0.19)).length() < 1e-5,
+            "{moved}"
+        );
+        // A wrist gone round to the side (or behind the axis) still comes out in front,
+        // where the hand came from, not through the side.
+        let beside = Vec3::new(0.12, 1.2, -0.02);
+        let moved = beside + c.push(1.0, beside);
+        assert!(moved.x == beside.x && moved.z > 0.1, "{moved}");
+        let out = Vec3::new(moved.x, 0.0, moved.z).length();
+        assert!((out - 0.19).abs() < 1e-5, "{moved}");
+        // Outside the zone: nothing.
+        assert_eq!(c.push(1.0, Vec3::new(0.0, 1.2, 0.25)), Vec3::ZERO);
+        // No deeper than allowed: nothing.
+        assert_eq!(clearance(&[(1.0, 0.15)]).push(1.0, wrist), Vec3::ZERO);
+    }
+}
