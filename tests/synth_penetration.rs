@@ -7,10 +7,11 @@ mod perform_support;
 
 use perform_support::{avatars, joint, ngt, still};
 use signloom::avatar::Side;
+use signloom::avatar::default_avatar;
 use signloom::metrics::report;
 use signloom::metrics::report::collisions::BodyPair;
 use signloom::metrics::report::tolerances::PENETRATION_TOLERANCE;
-use signloom::synth::perform::Performer;
+use signloom::synth::perform::{PerformOptions, Performer};
 
 /// The deepest overlap of `pair` over the NGT sign `gloss` (its first sign) on every built-in
 /// avatar (m), with the avatar's name.
@@ -106,6 +107,37 @@ fn a_movement_toward_the_body_stops_at_it() {
                     );
                 }
             }
+        }
+    }
+}
+
+/// A cross-fade between two arm solutions keeps the arms out of the torso (docs/synthesis.md
+/// §8, Arm continuity). Its bridge solved with the clearance off: at 60 fps on the default
+/// avatar NGT BIJVOORBEELD's and PRIJS's arms went 32 mm into the torso, ZWEMBAND's 27 mm.
+#[test]
+fn a_cross_fade_keeps_the_arms_out_of_the_torso() {
+    let options = PerformOptions {
+        fps: 60.0,
+        ..still()
+    };
+    let avatar = default_avatar();
+    for gloss in ["BIJVOORBEELD", "PRIJS", "ZWEMBAND"] {
+        let sign = ngt(gloss).remove(0);
+        let mut performer = Performer::new(&avatar).expect("built-in avatar");
+        let animation = performer.perform(std::slice::from_ref(&sign), &options);
+        let metrics = report(&animation, &avatar).expect("metrics");
+        for penetration in &metrics.penetrations {
+            let arm = matches!(
+                penetration.pair,
+                BodyPair::UpperArmTorso(_) | BodyPair::ForearmTorso(_)
+            );
+            assert!(
+                !arm || penetration.peak.summary.max <= PENETRATION_TOLERANCE,
+                "{gloss}: {} {:.1} mm deep at {:.2} s",
+                penetration.pair.describe(),
+                penetration.peak.summary.max * 1e3,
+                penetration.peak.time
+            );
         }
     }
 }

@@ -222,9 +222,11 @@ impl ArmContinuity {
 }
 
 /// The arm `w` of the way from solution `a` to `b` with the hand part kept on its target:
-/// swivel and hand rotation interpolated, the arm solved for them (the clearance search off,
-/// so the swivel is the one asked for), asking again for the rotation the wrist reached until
-/// the point sits; and the interpolated hand rotation it first asked for.
+/// swivel and hand rotation interpolated, the arm solved for them (the swivel moved only as
+/// far as keeps the arm out of the torso and head: with the clearance off, elbows swung
+/// through the chest between solutions, NGT BIJVOORBEELD's arm 32 mm deep at 60 fps), asking
+/// again for the rotation the wrist reached until the point sits; and the interpolated hand
+/// rotation it first asked for.
 fn bridge(
     rig: &ArmRig,
     environment: &ArmEnvironment,
@@ -234,11 +236,6 @@ fn bridge(
     w: f32,
     ends: &mut Ends,
 ) -> (ArmPose, Quat) {
-    let free = ArmEnvironment {
-        torso: None,
-        head: None,
-        ..*environment
-    };
     let to = Ends::rotation(&mut ends.hand, a.hand_rotation, b.hand_rotation);
     let rotation = arc(a.hand_rotation, to, w);
     let mut arm_request = ArmRequest {
@@ -250,14 +247,14 @@ fn bridge(
     let miss = |arm: &ArmPose| {
         (arm.wrist + arm.hand_rotation * request.hand_point).distance(request.target)
     };
-    let mut arm = solve_arm(rig, &free, &arm_request);
+    let mut arm = solve_arm(rig, environment, &arm_request);
     for _ in 0..BRIDGE_ROUNDS {
         if miss(&arm) < BRIDGE_TOLERANCE {
             break;
         }
         arm_request.hand_rotation = Some(arm.hand_rotation);
         arm_request.wrist = request.target - arm.hand_rotation * request.hand_point;
-        arm = solve_arm(rig, &free, &arm_request);
+        arm = solve_arm(rig, environment, &arm_request);
     }
     arm.orientation_error = arm.hand_rotation.angle_between(request.hand_rotation);
     (arm, rotation)
