@@ -41,28 +41,29 @@ const FOREARM_SLACK: f32 = 0.001;
 pub(super) type Nudge = (Vec3, (f32, ArmPose));
 
 impl Placer {
-    /// [`Placer::search_nudge`], kept for the next time the same place is asked (the
-    /// editor re-places every posture on every keystroke).
+    /// A move of the `side` hand's place at `target` (with `hand_point` there, turned by
+    /// `rotation`) that lets the wrist turn the hand clearly closer to the notated rotation,
+    /// and the placement there; `None` when the hand is turned as notated, or no nearby place
+    /// does better. A place is taken only if the hand reaches it, the wrist stays out of the
+    /// torso, and neither the forearm nor (by the IK's own checks) the rest of the arm runs
+    /// into the body more than before. The answer is kept for the next time the same place
+    /// is asked (the editor re-places every posture on every keystroke); it depends on the
+    /// request alone, since the placement at `target` is the placer's own.
     pub(super) fn turn_nudge(
         &self,
         side: Side,
         hand_point: Vec3,
         rotation: Quat,
         target: Vec3,
-        placed: (f32, ArmPose),
     ) -> Option<Nudge> {
         let key = Key::new(side, hand_point, target, rotation);
         self.nudges.borrow_mut().get_or_insert_with(key, || {
+            let placed = self.solve_placed(side, hand_point, target, rotation);
             self.search_nudge(side, hand_point, rotation, target, placed)
         })
     }
 
-    /// A move of the `side` hand's place at `target` (with `hand_point` there, turned by
-    /// `rotation`, now `placed`) that lets the wrist turn the hand clearly closer to the
-    /// notated rotation, and the placement there; `None` when the hand is turned as notated,
-    /// or no nearby place does better. A place is taken only if the hand reaches it, the
-    /// wrist stays out of the torso, and neither the forearm nor (by the IK's own checks) the
-    /// rest of the arm runs into the body more than before.
+    /// [`Placer::turn_nudge`]'s search, from `placed`, the placement at `target`.
     fn search_nudge(
         &self,
         side: Side,
@@ -179,7 +180,7 @@ mod tests {
                 );
                 let placed = placer.solve_placed(Side::Right, Vec3::ZERO, target, rotation);
                 let Some((by, moved)) =
-                    placer.turn_nudge(Side::Right, Vec3::ZERO, rotation, target, placed)
+                    placer.turn_nudge(Side::Right, Vec3::ZERO, rotation, target)
                 else {
                     continue;
                 };
@@ -203,15 +204,13 @@ mod tests {
         let rig = &placer.limb(Side::Right).rig;
         let target = rig.shoulder + rig.body.forward * 0.25 + rig.body.up * 0.05;
         let rotation = Quat::from_rotation_x(-1.2);
-        let placed = placer.solve_placed(Side::Right, Vec3::ZERO, target, rotation);
-        let first = placer.turn_nudge(Side::Right, Vec3::ZERO, rotation, target, placed);
+        let first = placer.turn_nudge(Side::Right, Vec3::ZERO, rotation, target);
         let kept = placer.nudges.borrow().count();
-        let again = placer.turn_nudge(Side::Right, Vec3::ZERO, rotation, target, placed);
+        let again = placer.turn_nudge(Side::Right, Vec3::ZERO, rotation, target);
         assert_eq!(first, again);
         assert_eq!(placer.nudges.borrow().count(), kept);
         let moved = target + rig.body.up * 0.01;
-        let placed = placer.solve_placed(Side::Right, Vec3::ZERO, moved, rotation);
-        placer.turn_nudge(Side::Right, Vec3::ZERO, rotation, moved, placed);
+        placer.turn_nudge(Side::Right, Vec3::ZERO, rotation, moved);
         assert_eq!(placer.nudges.borrow().count(), kept + 1);
     }
 }

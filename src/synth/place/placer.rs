@@ -332,13 +332,7 @@ impl Placer {
         }
         if movable
             && !(body_contact || contact)
-            && let Some((by, placed)) = self.turn_nudge(
-                side,
-                part.point,
-                rotation,
-                spot.target,
-                (swivel_offset, arm),
-            )
+            && let Some((by, placed)) = self.turn_nudge(side, part.point, rotation, spot.target)
         {
             spot.target += by;
             (swivel_offset, arm) = placed;
