@@ -5,7 +5,7 @@
 
 mod perform_support;
 
-use perform_support::{avatars, joint, ngt, still};
+use perform_support::{avatars, joints_at, ngt, still};
 use signloom::avatar::Side;
 use signloom::avatar::default_avatar;
 use signloom::metrics::report;
@@ -69,13 +69,11 @@ fn hands_whose_wrists_are_turned_into_the_chest_are_moved_out_in_front() {
         let animation = performer.perform(std::slice::from_ref(&sign), &still());
         assert!(!animation.targets.is_empty(), "no target");
         for mark in &animation.targets {
-            let pose = &animation.frames()[animation.nearest_frame(mark.time)];
-            let world = avatar.skeleton.forward_kinematics(pose);
+            let at = joints_at(&avatar, &animation, mark.time);
             for (shoulder, wrist) in [
                 ("r_shoulder", "r_radiocarpal"),
                 ("l_shoulder", "l_radiocarpal"),
             ] {
-                let at = |name: &str| world.point(joint(&avatar, name), glam::Vec3::ZERO);
                 let ahead = at(wrist).z - at(shoulder).z;
                 assert!(
                     ahead > 0.10,

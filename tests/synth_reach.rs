@@ -4,7 +4,7 @@
 
 mod perform_support;
 
-use perform_support::{avatars, joint, ngt, still};
+use perform_support::{avatars, joints_at, ngt, still};
 use signloom::avatar::Side;
 use signloom::metrics::report;
 use signloom::metrics::report::tolerances::LOCATION_TOLERANCE;
@@ -54,13 +54,12 @@ fn hands_over_the_shoulders_are_held_on_lowered_elbows() {
         let mut performer = Performer::new(&avatar).expect("built-in avatar");
         let animation = performer.perform(std::slice::from_ref(&sign), &still());
         for mark in &animation.targets {
-            let pose = &animation.frames()[animation.nearest_frame(mark.time)];
-            let world = avatar.skeleton.forward_kinematics(pose);
+            let at = joints_at(&avatar, &animation, mark.time);
             let (shoulder, elbow) = match mark.side {
                 Side::Right => ("r_shoulder", "r_elbow"),
                 Side::Left => ("l_shoulder", "l_elbow"),
             };
-            let height = |name: &str| world.point(joint(&avatar, name), Default::default()).y;
+            let height = |name: &str| at(name).y;
             assert!(
                 height(elbow) < height(shoulder),
                 "BELEEFD on {}: {:?} elbow {:.0} mm above the shoulder",

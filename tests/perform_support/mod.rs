@@ -57,6 +57,18 @@ pub fn path(avatar: &Avatar, animation: &Animation, joint: JointId, offset: Vec3
         .collect()
 }
 
+/// Where `avatar`'s joints are, by name, in the frame of `animation` nearest `time` (world,
+/// by the avatar's own forward kinematics).
+pub fn joints_at<'a>(
+    avatar: &'a Avatar,
+    animation: &Animation,
+    time: f32,
+) -> impl Fn(&str) -> Vec3 + 'a {
+    let pose = &animation.frames()[animation.nearest_frame(time)];
+    let world = avatar.skeleton.forward_kinematics(pose);
+    move |name| world.point(joint(avatar, name), Vec3::ZERO)
+}
+
 /// The joint called `name`.
 pub fn joint(avatar: &Avatar, name: &str) -> JointId {
     avatar.skeleton.joint(name).expect("joint")
