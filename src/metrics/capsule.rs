@@ -128,6 +128,27 @@ impl Capsule {
     pub fn segment_distance(&self, p: Vec3, q: Vec3) -> f32 {
         closest_points_on_segments(self.a, self.b, p, q).distance - self.radius
     }
+
+    /// The direction from the axis to `p` (the surface normal there); `None` on the axis
+    /// itself or for a point that is not finite.
+    pub fn outward(&self, p: Vec3) -> Option<Vec3> {
+        (p - closest_point_on_segment(p, self.a, self.b).1).try_normalize()
+    }
+
+    /// The move along `out` (a unit vector pointing out of the capsule) that takes `p` to the
+    /// surface: zero when `p` is not inside, or cannot be measured. Exact where the move keeps
+    /// `p` beside the same stretch of the axis (any move across a side, perpendicular to it).
+    pub fn exit_along(&self, p: Vec3, out: Vec3) -> Vec3 {
+        let from_axis = p - closest_point_on_segment(p, self.a, self.b).1;
+        let distance = from_axis.length();
+        if !out.is_finite() || distance.is_nan() || distance >= self.radius {
+            return Vec3::ZERO;
+        }
+        // The smallest d ≥ 0 with |from_axis + out·d| = radius.
+        let along = from_axis.dot(out);
+        let d = -along + (along * along - distance * distance + self.radius * self.radius).sqrt();
+        out * d
+    }
 }
 
 /// Ternary-search steps of [`TaperedCapsule::surface_distance`]: (2/3)⁶⁰ of the axis, far
@@ -262,5 +283,31 @@ mod tests {
         assert!((arm.penetration(&torso) - 0.09).abs() < 1e-6);
         let far = Capsule::new(Vec3::new(0.0, 0.0, 1.0), Vec3::new(1.0, 0.0, 1.0), 0.1);
         assert_eq!(arm.penetration(&far), 0.0);
+    }
+
+    /// A point inside leaves along the given direction exactly onto the surface, also when
+    /// that direction is not the normal at the point; a point outside stays.
+    #[test]
+    fn a_point_inside_exits_along_the_asked_direction_onto_the_surface() {
+        let torso = Capsule::new(Vec3::ZERO, Vec3::Y, 0.1);
+        let p = Vec3::new(0.0, 0.5, 0.03);
+        let moved = p + torso.exit_along(p, Vec3::Z);
+        assert!(
+            (moved - Vec3::new(0.0, 0.5, 0.1)).length() < 1e-6,
+            "{moved}"
+        );
+        // Behind the axis, sent out in front: across the axis to the front surface.
+        let behind = Vec3::new(0.02, 0.5, -0.05);
+        let moved = behind + torso.exit_along(behind, Vec3::Z);
+        assert!(
+            moved.z > 0.0 && (torso.point_distance(moved)).abs() < 1e-6,
+            "{moved}"
+        );
+        assert_eq!(
+            torso.exit_along(Vec3::new(0.0, 0.5, 0.2), Vec3::Z),
+            Vec3::ZERO
+        );
+        assert_eq!(torso.outward(Vec3::new(0.0, 0.5, 0.2)), Some(Vec3::Z));
+        assert_eq!(torso.outward(Vec3::new(0.0, 0.5, 0.0)), None);
     }
 }

@@ -60,24 +60,15 @@ impl KeepOut {
 
     /// The zone's outward normal at `point` (forward on the axis itself).
     pub fn outward(&self, point: Vec3) -> Vec3 {
-        self.intrusion(point).1
+        self.zone.outward(point).unwrap_or(FORWARD)
     }
 
     /// The move along `out` (a unit vector pointing out of the zone) that brings a wrist at
     /// `wrist` no deeper into the zone than `allowed` (m); zero when it is not deeper or
     /// cannot be measured.
     pub fn push_out(&self, wrist: Vec3, out: Vec3, allowed: f32) -> Vec3 {
-        let closest = closest_points_on_segments(wrist, wrist, self.zone.a, self.zone.b);
-        let from_axis = wrist - closest.on_second;
         let reach = self.zone.radius - allowed.max(0.0);
-        let distance = from_axis.length();
-        if !out.is_finite() || distance.is_nan() || distance >= reach {
-            return Vec3::ZERO;
-        }
-        // The smallest d ≥ 0 with |from_axis + out·d| = reach.
-        let along = from_axis.dot(out);
-        let d = -along + (along * along - distance * distance + reach * reach).sqrt();
-        out * d
+        Capsule::new(self.zone.a, self.zone.b, reach).exit_along(wrist, out)
     }
 
     /// The bow (peak displacement, reached half-way) that keeps the straight wrist path from

@@ -15,6 +15,7 @@ use super::posture::write_arm;
 use super::shapes::{ShapeCache, ShapeRequest, unperformed};
 use super::state::{HandState, PlaceWarning, ResolvedPosture};
 use crate::avatar::{Avatar, Pose};
+use crate::metrics::Capsule;
 use crate::phonology::{HandConfig, Handshape, Posture, SignFlags};
 use crate::synth::WarningKind;
 use crate::synth::arm::solve::REACH_TOLERANCE;
@@ -518,23 +519,16 @@ impl Placer {
         let Some(torso) = self.environment.torso else {
             return Vec3::ZERO;
         };
-        let nearest_axis =
-            |p: Vec3| crate::metrics::capsule::closest_point_on_segment(p, torso.a, torso.b).1;
-        let from_axis = wrist - nearest_axis(wrist);
-        let wanted = torso.radius + limb.wrist_radius + self.environment.clearance;
-        // Outside the clearance (or a wrist that is not finite): nothing to move.
-        let distance = from_axis.length();
-        if distance.is_nan() || distance >= wanted {
-            return Vec3::ZERO;
-        }
-        let out = (place - nearest_axis(place))
-            .try_normalize()
-            .or_else(|| from_axis.try_normalize())
+        let zone = Capsule::new(
+            torso.a,
+            torso.b,
+            torso.radius + limb.wrist_radius + self.environment.clearance,
+        );
+        let out = zone
+            .outward(place)
+            .or_else(|| zone.outward(wrist))
             .unwrap_or(limb.rig.body.forward);
-        // The smallest d ≥ 0 with |from_axis + out·d| = wanted.
-        let along = from_axis.dot(out);
-        let d = -along + (along * along - from_axis.length_squared() + wanted * wanted).sqrt();
-        out * d
+        zone.exit_along(wrist, out)
     }
 }
 
