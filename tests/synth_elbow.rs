@@ -1,6 +1,7 @@
 //! Elbows are not raised over the shoulder with the forearm hanging from them, a pose signers
-//! take only to reach above the head (docs/synthesis.md §4, §7): the swivel search weighs an
-//! elbow's height over the shoulder, and a hand at the face does not count its own wrist as
+//! take only to reach above the head, nor brought across the body's midline
+//! (docs/synthesis.md §4, §7): the swivel search weighs an elbow's height over the shoulder
+//! and its nearness to the midline, and a hand at the face does not count its own wrist as
 //! the forearm running into the head.
 
 mod perform_support;
@@ -78,4 +79,47 @@ fn few_real_signs_raise_an_elbow_over_the_shoulder() {
         raised.len(),
         sample.len()
     );
+}
+
+/// How far (m) an elbow of `animation` comes past the body's midline toward the other side
+/// at worst (negative: how near it stays to it).
+fn midline_crossing(avatar: &Avatar, animation: &Animation) -> f32 {
+    let rest = avatar
+        .skeleton
+        .forward_kinematics(&signloom::avatar::Pose::rest(&avatar.skeleton));
+    let centre = |name: &str| rest.point(joint(avatar, name), Vec3::ZERO);
+    let midline = centre("l_sternoclavicular").lerp(centre("r_sternoclavicular"), 0.5);
+    let outward = (centre("l_shoulder") - midline).normalize();
+    let (left, right) = (joint(avatar, "l_elbow"), joint(avatar, "r_elbow"));
+    animation
+        .frames()
+        .iter()
+        .map(|pose| {
+            let world = avatar.skeleton.forward_kinematics(pose);
+            let across =
+                |elbow, sign: f32| -sign * (world.point(elbow, Vec3::ZERO) - midline).dot(outward);
+            across(left, 1.0).max(across(right, -1.0))
+        })
+        .fold(f32::NEG_INFINITY, f32::max)
+}
+
+/// Elbows chosen for the wrist's sake alone crossed the midline (NGT at 30 fps: PERSOON's
+/// right elbow 29 mm past it, ANNULEREN's 28 mm, SHOW's 17 mm, DOEI's 6 mm; here PERSOON's
+/// 15 mm on the default avatar). An elbow within 5 cm of the midline now costs the swivel
+/// search and the held-rotation choice 10 rad per metre; these stay on their own side.
+#[test]
+fn elbows_stay_on_their_own_side_of_the_midline() {
+    for gloss in ["PERSOON", "ANNULEREN", "SHOW", "DOEI"] {
+        let sign = ngt(gloss).remove(0);
+        for avatar in avatars() {
+            let crossing = midline_crossing(&avatar, &performed(&avatar, &sign));
+            println!("{gloss} on {}: {:.1} mm", avatar.name, crossing * 1000.0);
+            assert!(
+                crossing < 0.0,
+                "{gloss} on {}: an elbow {:.0} mm past the midline",
+                avatar.name,
+                crossing * 1000.0
+            );
+        }
+    }
 }

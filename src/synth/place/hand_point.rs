@@ -60,6 +60,13 @@ const SWIVEL_COST: f32 = 0.1;
 /// lift the elbow over the shoulder only to reach above the head; for a hand at the face a
 /// raised elbow with the forearm hanging from it reads as a pose, not a sign.
 const ELBOW_RAISE_COST: f32 = 3.5;
+/// Orientation error (radians) a metre of elbow inside [`MIDLINE_MARGIN`] is worth: 10,
+/// i.e. an elbow on the midline must turn the hand 29° closer to be chosen. Even reaching
+/// across the body a signer's elbow stays on its own side; chosen for the wrist alone it
+/// crossed over (NGT PERSOON's and ANNULEREN's right elbows ≈ 3 cm past the midline).
+const ELBOW_MIDLINE_COST: f32 = 10.0;
+/// How near the body's midline an elbow comes before that costs (m): 5 cm.
+const MIDLINE_MARGIN: f32 = 0.05;
 /// Cost of an arm that runs into the body where the rules' arm did not: more than any
 /// orientation error.
 const COLLISION_COST: f32 = 10.0;
@@ -78,10 +85,13 @@ pub struct PointRequest {
     pub swivel_offset: f32,
 }
 
-/// What an elbow raised over the shoulder costs, in radians of orientation error
-/// ([`ELBOW_RAISE_COST`] per metre above it).
+/// What an elbow out of a signer's way costs, in radians of orientation error: raised
+/// over the shoulder ([`ELBOW_RAISE_COST`] per metre above it), or brought within
+/// [`MIDLINE_MARGIN`] of the body's midline or past it ([`ELBOW_MIDLINE_COST`] per metre).
 fn raise_cost(rig: &ArmRig, arm: &ArmPose) -> f32 {
+    let outward = (arm.elbow - rig.midline).dot(rig.body.outward(rig.side));
     ELBOW_RAISE_COST * (arm.elbow - arm.shoulder).dot(rig.body.up).max(0.0)
+        + ELBOW_MIDLINE_COST * (MIDLINE_MARGIN - outward).max(0.0)
 }
 
 /// The seed's swivel angle for a wrist at `wrist`, plus `offset`; `None` (the rules alone)
