@@ -106,10 +106,14 @@ fn midline_crossing(avatar: &Avatar, animation: &Animation) -> f32 {
 /// Elbows chosen for the wrist's sake alone crossed the midline (NGT at 30 fps: PERSOON's
 /// right elbow 29 mm past it, ANNULEREN's 28 mm, SHOW's 17 mm, DOEI's 6 mm; here PERSOON's
 /// 15 mm on the default avatar). An elbow within 5 cm of the midline now costs the swivel
-/// search and the held-rotation choice 10 rad per metre; these stay on their own side.
+/// search and the held-rotation choice 10 rad per metre; these stay on their own side. NGT
+/// OF's hands move out and up to palms up, and both elbows met in front of the chin (58 mm
+/// past the midline): the swivel offset chosen for palms up at the start's place was carried
+/// to where the movement ends; a target posture without a location now keeps the offset the
+/// hand comes with.
 #[test]
 fn elbows_stay_on_their_own_side_of_the_midline() {
-    for gloss in ["PERSOON", "ANNULEREN", "SHOW", "DOEI"] {
+    for gloss in ["PERSOON", "ANNULEREN", "SHOW", "DOEI", "OF"] {
         let sign = ngt(gloss).remove(0);
         for avatar in avatars() {
             let crossing = midline_crossing(&avatar, &performed(&avatar, &sign));

@@ -35,7 +35,10 @@ fn goal(state: &HandState, place: bool) -> HandGoal {
         }),
         rotation: Some(state.rotation),
         shape: Some(ShapeVector::from_pose(&state.hand)),
-        swivel_offset: Some(state.swivel_offset),
+        // The offset was chosen where the placer put the hand; a posture left where the
+        // movement takes it keeps the offset it comes with (NGT OF: one chosen for palms up
+        // at the chest centre, −116°, crossed the elbows where the hands really end).
+        swivel_offset: place.then_some(state.swivel_offset),
     }
 }
 
