@@ -7,10 +7,9 @@
 mod perform_support;
 
 use glam::Vec3;
-use perform_support::{avatars, joint, ngt, still};
+use perform_support::{avatars, joint, ngt, performed};
 use signloom::avatar::{Avatar, default_avatar};
 use signloom::synth::Animation;
-use signloom::synth::perform::{Performer, SignInput};
 
 /// An elbow this far over its shoulder (m) with the wrist below it is "raised": 10 cm.
 const RAISED: f32 = 0.10;
@@ -35,11 +34,6 @@ fn raised_frames(avatar: &Avatar, animation: &Animation) -> usize {
                 .count()
         })
         .sum()
-}
-
-fn performed(avatar: &Avatar, sign: &SignInput) -> Animation {
-    let mut performer = Performer::new(avatar).expect("built-in avatar");
-    performer.perform(std::slice::from_ref(sign), &still())
 }
 
 /// NGT MAXIMA (a bent C at the eye) held its right elbow 28 cm over the shoulder for the

@@ -5,10 +5,9 @@
 
 mod perform_support;
 
-use perform_support::{avatars, ngt, still};
+use perform_support::{avatars, ngt, performed};
 use signloom::metrics::report;
 use signloom::metrics::report::tolerances::{LOCATION_TOLERANCE, ORIENTATION_TOLERANCE};
-use signloom::synth::perform::Performer;
 
 /// NGT ALARM, ALWEER and EERSTE (an index up beside the shoulder), VOORAL (the same with the
 /// palm turned) and VERLEDEN (a flat hand over the shoulder, fingers back): on the main before
@@ -20,8 +19,7 @@ fn a_hand_beside_the_shoulder_is_turned_as_notated() {
     for gloss in ["ALARM", "ALWEER", "EERSTE", "VOORAL", "VERLEDEN"] {
         let sign = ngt(gloss).remove(0);
         for avatar in avatars() {
-            let mut performer = Performer::new(&avatar).expect("built-in avatar");
-            let animation = performer.perform(std::slice::from_ref(&sign), &still());
+            let animation = performed(&avatar, &sign);
             let metrics = report(&animation, &avatar).expect("metrics");
             let first = metrics.targets.first().expect("a target");
             assert!(

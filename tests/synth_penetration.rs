@@ -5,7 +5,7 @@
 
 mod perform_support;
 
-use perform_support::{avatars, joints_at, ngt, still};
+use perform_support::{avatars, joints_at, ngt, performed, still};
 use signloom::avatar::Side;
 use signloom::avatar::default_avatar;
 use signloom::metrics::report;
@@ -65,8 +65,7 @@ fn hands_meeting_in_front_of_the_chest_keep_the_forearms_out_of_it() {
 fn hands_whose_wrists_are_turned_into_the_chest_are_moved_out_in_front() {
     let sign = ngt("VAREN").remove(0);
     for avatar in avatars() {
-        let mut performer = Performer::new(&avatar).expect("built-in avatar");
-        let animation = performer.perform(std::slice::from_ref(&sign), &still());
+        let animation = performed(&avatar, &sign);
         assert!(!animation.targets.is_empty(), "no target");
         for mark in &animation.targets {
             let at = joints_at(&avatar, &animation, mark.time);
@@ -150,8 +149,7 @@ fn a_place_between_two_body_sites_is_on_the_skin() {
     for gloss in ["ACHTERUITGAAN-AM{GEZONDHEID}", "AFSPREKEN"] {
         let sign = ngt(gloss).remove(0);
         for avatar in avatars() {
-            let mut performer = Performer::new(&avatar).expect("built-in avatar");
-            let animation = performer.perform(std::slice::from_ref(&sign), &still());
+            let animation = performed(&avatar, &sign);
             let metrics = report(&animation, &avatar).expect("metrics");
             let between: Vec<_> = metrics
                 .targets

@@ -4,12 +4,11 @@
 
 mod perform_support;
 
-use perform_support::{avatars, joints_at, ngt, still};
+use perform_support::{avatars, joints_at, ngt, performed};
 use signloom::avatar::Side;
 use signloom::metrics::report;
 use signloom::metrics::report::tolerances::LOCATION_TOLERANCE;
 use signloom::synth::WarningKind;
-use signloom::synth::perform::Performer;
 
 /// NGT BELEEFD (both hands close to the shoulder tops, fingers up), ALARM and ALWEER (an
 /// index up over the right shoulder top): the wrist pulse, the part that meets the site, puts
@@ -21,8 +20,7 @@ fn a_place_over_the_shoulder_is_reached_in_front_of_it() {
     for gloss in ["BELEEFD", "ALARM", "ALWEER"] {
         let sign = ngt(gloss).remove(0);
         for avatar in avatars() {
-            let mut performer = Performer::new(&avatar).expect("built-in avatar");
-            let animation = performer.perform(std::slice::from_ref(&sign), &still());
+            let animation = performed(&avatar, &sign);
             let metrics = report(&animation, &avatar).expect("metrics");
             assert!(!metrics.targets.is_empty(), "{gloss}: no target");
             for target in &metrics.targets {
@@ -51,8 +49,7 @@ fn a_place_over_the_shoulder_is_reached_in_front_of_it() {
 fn hands_over_the_shoulders_are_held_on_lowered_elbows() {
     let sign = ngt("BELEEFD").remove(0);
     for avatar in avatars() {
-        let mut performer = Performer::new(&avatar).expect("built-in avatar");
-        let animation = performer.perform(std::slice::from_ref(&sign), &still());
+        let animation = performed(&avatar, &sign);
         for mark in &animation.targets {
             let at = joints_at(&avatar, &animation, mark.time);
             let (shoulder, elbow) = match mark.side {

@@ -145,6 +145,12 @@ pub fn still() -> signloom::synth::perform::PerformOptions {
     }
 }
 
+/// `sign` performed on `avatar` with [`still`] options, by a fresh performer.
+pub fn performed(avatar: &Avatar, sign: &signloom::synth::perform::SignInput) -> Animation {
+    let mut performer = signloom::synth::perform::Performer::new(avatar).expect("built-in avatar");
+    performer.perform(std::slice::from_ref(sign), &still())
+}
+
 /// The first value of `animation` that is not finite (a frame's root, a joint rotation that
 /// is not a finite unit quaternion, a target mark), said as where it is; `None` when all are.
 pub fn non_finite(animation: &Animation) -> Option<String> {
