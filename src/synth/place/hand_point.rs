@@ -88,7 +88,7 @@ pub struct PointRequest {
 /// What an elbow out of a signer's way costs, in radians of orientation error: raised
 /// over the shoulder ([`ELBOW_RAISE_COST`] per metre above it), or brought within
 /// [`MIDLINE_MARGIN`] of the body's midline or past it ([`ELBOW_MIDLINE_COST`] per metre).
-fn raise_cost(rig: &ArmRig, arm: &ArmPose) -> f32 {
+fn elbow_cost(rig: &ArmRig, arm: &ArmPose) -> f32 {
     let outward = (arm.elbow - rig.midline).dot(rig.body.outward(rig.side));
     ELBOW_RAISE_COST * (arm.elbow - arm.shoulder).dot(rig.body.up).max(0.0)
         + ELBOW_MIDLINE_COST * (MIDLINE_MARGIN - outward).max(0.0)
@@ -166,7 +166,7 @@ pub fn wrist_friendly_offset(
         let collision = arm.constraints_violated && !natural.constraints_violated;
         arm.orientation_error
             + SWIVEL_COST * (arm.swivel - rules).abs()
-            + raise_cost(rig, arm)
+            + elbow_cost(rig, arm)
             + if collision { COLLISION_COST } else { 0.0 }
     };
     let coarse = (SWIVEL_SPAN / SWIVEL_STEP).round() as i32;
@@ -294,8 +294,8 @@ pub fn place_hand_point_from(
         if (ma - mb).abs() > REACH_MARGIN {
             ma < mb
         } else {
-            a.orientation_error + raise_cost(rig, a) + ORIENTATION_MARGIN
-                < b.orientation_error + raise_cost(rig, b)
+            a.orientation_error + elbow_cost(rig, a) + ORIENTATION_MARGIN
+                < b.orientation_error + elbow_cost(rig, b)
         }
     };
     // Candidate held rotations: what the first solve reached, the same forearm twist with
