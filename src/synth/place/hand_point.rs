@@ -160,8 +160,8 @@ pub fn wrist_friendly_offset(
         )
     };
     // The swivel's cost: the orientation missed, plus a little for every degree the elbow
-    // moves from the rules' angle, plus a prohibitive cost for a collision the rules'
-    // elbow did not have.
+    // moves from the rules' angle, plus an elbow raised or near the midline, plus a
+    // prohibitive cost for a collision the rules' elbow did not have.
     let cost = |arm: &ArmPose| {
         let collision = arm.constraints_violated && !natural.constraints_violated;
         arm.orientation_error
@@ -288,7 +288,7 @@ pub fn place_hand_point_from(
         }
     }
     // A placement that reaches as well wins when it turns the hand clearly closer, an elbow
-    // raised over the shoulder counted against it.
+    // raised over the shoulder or near the midline counted against it.
     let better = |a: &ArmPose, b: &ArmPose| {
         let (ma, mb) = (miss(a), miss(b));
         if (ma - mb).abs() > REACH_MARGIN {
