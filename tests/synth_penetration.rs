@@ -170,3 +170,27 @@ fn a_place_between_two_body_sites_is_on_the_skin() {
         }
     }
 }
+
+/// Where the wrist cannot turn the hand as planned, the arm solve keeps the notated hand part
+/// on its path and turns the hand about it, and the solved wrist is not the planned one that
+/// was kept out of the torso (docs/synthesis.md §8, "The wrist kept out of the torso"). Before,
+/// without ambient motion, NGT OPEN-CL{OGEN}'s right hand went 117 mm into the torso and its
+/// forearm 109 mm on the way back to rest on the default avatar (the left 95 and 86 mm);
+/// BRUID's right hand 51 mm (default) and 41 mm (compact).
+#[test]
+fn a_hand_turned_about_its_part_keeps_the_arm_out_of_the_torso() {
+    for gloss in ["OPEN-CL{OGEN}", "BRUID"] {
+        for side in Side::BOTH {
+            for pair in [BodyPair::ForearmTorso(side), BodyPair::HandTorso(side)] {
+                for (avatar, depth) in deepest(gloss, pair) {
+                    assert!(
+                        depth <= PENETRATION_TOLERANCE,
+                        "{gloss} on {avatar}: {} {:.1} mm deep",
+                        pair.describe(),
+                        depth * 1e3
+                    );
+                }
+            }
+        }
+    }
+}

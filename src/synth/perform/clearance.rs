@@ -10,12 +10,21 @@
 //! fingertip touching the chin with the fingers up) keeps that depth at its moment, and the
 //! allowance runs linearly between consecutive targets, so a touch and a brushing along the
 //! body are performed as placed.
+//!
+//! That keeps the *planned* wrist out. Where the wrist cannot turn the hand as planned, the
+//! arm solve keeps the notated hand part on its path and turns the hand about it, so the
+//! solved wrist is elsewhere, and a part the plan takes into the body drags the forearm after
+//! it. So [`HandClearance`] also keeps the part out of the torso itself, and moves the whole
+//! hand out by what the solved wrist still intrudes, solving once more.
 
 use glam::Vec3;
 
 use super::detour::KeepOut;
 use super::hand_point::HandChain;
+use super::reference::HandRef;
 use super::timeline::HandTimeline;
+use crate::synth::arm::ArmPose;
+use crate::synth::place::hand_point::PointRequest;
 
 /// After a hand's last target moment its depth is allowed this long (s), as the hand holds
 /// there, and then fades out over [`FADE`]: a hold is part of the target.
@@ -44,12 +53,15 @@ pub struct Clearance {
 
 impl Clearance {
     /// The clearance of a hand with `keep_out` (none: nothing is checked) and joints `chain`
-    /// along `timeline`, whose target moments are at `times`.
+    /// along `timeline`, whose target moments are at `times`; `depth_at(zone, reference,
+    /// part)` is how deep in the zone the hand is at a target moment (its reference there, the
+    /// hand part's place), which that moment allows.
     pub fn new(
         keep_out: Option<KeepOut>,
         chain: &HandChain,
         timeline: &HandTimeline,
         times: &[f32],
+        depth_at: impl Fn(&KeepOut, &HandRef, Vec3) -> f32,
     ) -> Clearance {
         let mut moments: Vec<Moment> = keep_out
             .map(|zone| {
@@ -61,7 +73,7 @@ impl Clearance {
                             + reference.rotation * chain.pinned(&reference.part, &reference.shape);
                         Moment {
                             time,
-                            depth: zone.depth(reference.wrist),
+                            depth: depth_at(&zone, &reference, part),
                             out: zone.outward(part),
                         }
                     })
@@ -72,7 +84,7 @@ impl Clearance {
         Clearance { keep_out, moments }
     }
 
-    /// How deep in the zone the wrist may be at `t` (m).
+    /// How deep in the zone the kept point may be at `t` (m).
     pub fn allowed(&self, t: f32) -> f32 {
         let (Some(first), Some(last)) = (self.moments.first(), self.moments.last()) else {
             return 0.0;
@@ -93,19 +105,96 @@ impl Clearance {
         from.depth + (to.depth - from.depth) * s
     }
 
-    /// The move that takes the wrist at `wrist` out of the zone to the depth allowed at `t`,
-    /// along the normal at the place of the target the hand comes from (zero when it is not
-    /// deeper; a hand without target moments goes out along the normal at `wrist`).
-    pub fn push(&self, t: f32, wrist: Vec3) -> Vec3 {
+    /// The move that takes the kept point at `point` out of the zone to the depth allowed at
+    /// `t`, along the normal at the place of the target the hand comes from (zero when it is
+    /// not deeper; a hand without target moments goes out along the normal at `point`).
+    pub fn push(&self, t: f32, point: Vec3) -> Vec3 {
         let Some(zone) = &self.keep_out else {
             return Vec3::ZERO;
         };
         let from = self.moments.partition_point(|m| m.time <= t);
         let out = match self.moments.get(from.saturating_sub(1)) {
             Some(moment) => moment.out,
-            None => zone.outward(wrist),
+            None => zone.outward(point),
         };
-        zone.push_out(wrist, out, self.allowed(t))
+        zone.push_out(point, out, self.allowed(t))
+    }
+}
+
+/// A solved wrist this much deeper in its keep-out zone than allowed (m) moves the hand out
+/// and is solved again: 1 mm, below which the forearm's surface is still clear of the torso
+/// within the clearance.
+const SOLVED_WRIST_PUSH: f32 = 1e-3;
+
+/// One hand's clearances: the wrist out of the zone its end of the forearm needs, the notated
+/// hand part out of the torso.
+#[derive(Clone, Debug, PartialEq)]
+pub struct HandClearance {
+    wrist: Clearance,
+    part: Clearance,
+}
+
+impl HandClearance {
+    /// The clearances of a hand with joints `chain` along `timeline`, whose target moments
+    /// are at `times`: its wrist kept out of `wrist_zone`, its part out of `part_zone`. The
+    /// wrist is allowed at a target moment as deep as it is planned there or, where the wrist
+    /// cannot turn the hand as planned, as deep as `solve` (the cold point placement) puts it
+    /// (a fingertip on the chest with the hand turned past the wrist's limits): the hand is
+    /// placed on its target whatever the pushes between targets do.
+    pub fn new(
+        zones: [Option<KeepOut>; 2],
+        chain: &HandChain,
+        timeline: &HandTimeline,
+        times: &[f32],
+        solve: impl Fn(&PointRequest) -> ArmPose,
+    ) -> HandClearance {
+        let [wrist_zone, part_zone] = zones;
+        let solved_wrist = |reference: &HandRef, part: Vec3| {
+            solve(&PointRequest {
+                hand_point: chain.pinned(&reference.part, &reference.shape),
+                target: part,
+                hand_rotation: reference.rotation,
+                swivel_offset: reference.swivel_offset,
+            })
+            .wrist
+        };
+        HandClearance {
+            wrist: Clearance::new(
+                wrist_zone,
+                chain,
+                timeline,
+                times,
+                |zone, reference, part| {
+                    zone.depth(reference.wrist)
+                        .max(zone.depth(solved_wrist(reference, part)))
+                },
+            ),
+            part: Clearance::new(part_zone, chain, timeline, times, |zone, _, part| {
+                zone.depth(part)
+            }),
+        }
+    }
+
+    /// At `t`, the request `planned` (its target the part where the channels put it, with
+    /// the wrist at `wrist`) moved out of the body, and its placement by `solve`.
+    pub fn place(
+        &self,
+        t: f32,
+        planned: PointRequest,
+        wrist: Vec3,
+        solve: impl Fn(&PointRequest) -> ArmPose,
+    ) -> (PointRequest, ArmPose) {
+        let mut request = planned;
+        request.target += self.wrist.push(t, wrist);
+        request.target += self.part.push(t, request.target);
+        let arm = solve(&request);
+        let push = self.wrist.push(t, arm.wrist);
+        if push.length() <= SOLVED_WRIST_PUSH {
+            return (request, arm);
+        }
+        request.target += push;
+        let arm = solve(&request);
+        (request, arm)
     }
 }
 

@@ -13,7 +13,7 @@ use std::f32::consts::{PI, TAU};
 use glam::Quat;
 
 use crate::synth::arm::{ArmEnvironment, ArmPose, ArmRequest, ArmRig, solve_arm};
-use crate::synth::place::hand_point::{PointRequest, place_hand_point_from};
+use crate::synth::place::hand_point::PointRequest;
 
 /// How long a cross-fade between two arm solutions takes (s): 0.2 s, a quick but visible
 /// swing of the elbow (a transition between signs is 0.2–0.6 s).
@@ -117,21 +117,22 @@ impl ArmContinuity {
         self.fade.is_some()
     }
 
-    /// Place `request`'s hand point for the next frame, `dt` seconds after the last, the
-    /// hand's next notated target moment being `until_target` seconds away: a cross-fade ends
-    /// by then, so the hand is exactly placed when the notation says.
+    /// The arm to show for the next frame, `dt` seconds after the last, given `fresh`, this
+    /// frame's own placement of `request` (`place_hand_point_from`, cold), the hand's next
+    /// notated target moment being `until_target` seconds away: a cross-fade ends by then,
+    /// so the hand is exactly placed when the notation says.
     pub fn solve(
         &mut self,
         rig: &ArmRig,
         environment: &ArmEnvironment,
         request: &PointRequest,
+        fresh: ArmPose,
         dt: f32,
         until_target: f32,
     ) -> ArmPose {
         let miss = |arm: &ArmPose| {
             (arm.wrist + arm.hand_rotation * request.hand_point).distance(request.target)
         };
-        let fresh = place_hand_point_from(rig, environment, request, None);
         if let (Some(before), Some(shown)) = (&self.fresh, &self.shown) {
             let elbow = fresh.elbow.distance(before.elbow);
             let wrist = fresh.wrist.distance(before.wrist);

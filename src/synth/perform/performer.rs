@@ -7,7 +7,7 @@ use glam::{Quat, Vec3};
 
 use super::ambient::Ambient;
 use super::channels::{ChannelDynamics, HandChannels};
-use super::clearance::Clearance;
+use super::clearance::HandClearance;
 use super::continuity::ArmContinuity;
 use super::detour::KeepOut;
 use super::feedforward::fed_reference;
@@ -25,7 +25,7 @@ use crate::synth::Side;
 use crate::synth::animation::{Animation, SynthWarning, TargetMark, WarningKind};
 use crate::synth::arm::{ArmEnvironment, ArmPose, ArmRig};
 use crate::synth::place::Placer;
-use crate::synth::place::hand_point::PointRequest;
+use crate::synth::place::hand_point::{PointRequest, place_hand_point_from};
 use crate::synth::rig::{RigError, arm_environment, arm_rig};
 
 /// Elbow flexion of the rest pose (radians, 25°): arms hanging with the forearms a little
@@ -173,6 +173,13 @@ impl Performer {
             .map(|torso| KeepOut::new(&torso, wrist_radius, self.environment.clearance))
     }
 
+    /// The zone a hand's pinned part keeps out of: the torso itself (see `clearance.rs`).
+    fn part_keep_out(&self) -> Option<KeepOut> {
+        self.environment
+            .torso
+            .map(|torso| KeepOut::new(&torso, 0.0, 0.0))
+    }
+
     /// Perform `signs` with postures resolved by `source`.
     pub fn perform_with(
         &self,
@@ -224,13 +231,14 @@ impl Performer {
             times.sort_by(f32::total_cmp);
             times
         });
-        let clearance: [Clearance; 2] = [0, 1].map(|k| {
+        let clearance: [HandClearance; 2] = [0, 1].map(|k| {
             let hand = &self.hands[k];
-            Clearance::new(
-                self.keep_out(k),
+            HandClearance::new(
+                [self.keep_out(k), self.part_keep_out()],
                 &hand.chain,
                 score.hand(hand.side),
                 &target_times[k],
+                |request| place_hand_point_from(&hand.rig, &self.environment, request, None),
             )
         });
         // How far each hand's wrist moved into this frame (m): a hand passing a target
@@ -257,18 +265,22 @@ impl Performer {
                 }
                 let offset = hand.chain.pinned(&now.part, &now.shape);
                 let pinned = now.wrist + now.rotation * offset;
-                let request = PointRequest {
+                let planned = PointRequest {
                     hand_point: offset,
-                    target: pinned + clearance[k].push(t, now.wrist),
+                    target: pinned,
                     hand_rotation: now.rotation,
                     swivel_offset: now.swivel_offset,
                 };
+                let (request, fresh) = clearance[k].place(t, planned, now.wrist, |request| {
+                    place_hand_point_from(&hand.rig, &self.environment, request, None)
+                });
                 let next = target_times[k].partition_point(|&m| m <= t);
                 let until_target = target_times[k].get(next).map_or(f32::INFINITY, |m| m - t);
                 let arm = continuity[k].solve(
                     &hand.rig,
                     &self.environment,
                     &request,
+                    fresh,
                     1.0 / fps,
                     until_target,
                 );
