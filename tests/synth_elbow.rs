@@ -38,10 +38,11 @@ fn raised_frames(avatar: &Avatar, animation: &Animation) -> usize {
 
 /// NGT MAXIMA (a bent C at the eye) held its right elbow 28 cm over the shoulder for the
 /// whole sign (every ψ counted the wrist at the face as forearm in the head); VERZINNEN (an
-/// index nail at the forehead) 41 frames.
+/// index nail at the forehead) 41 frames; OPEN-CL{OGEN} (index nails to the forehead) both
+/// elbows, its target posture read without the hand's orientation (`Placer::resolve_target`).
 #[test]
 fn a_hand_at_the_face_is_not_held_on_a_raised_elbow() {
-    for gloss in ["MAXIMA", "VERZINNEN"] {
+    for gloss in ["MAXIMA", "VERZINNEN", "OPEN-CL{OGEN}"] {
         let sign = ngt(gloss).remove(0);
         for avatar in avatars() {
             let frames = raised_frames(&avatar, &performed(&avatar, &sign));

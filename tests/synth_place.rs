@@ -350,6 +350,51 @@ fn hold_over_keeps_the_other_hand_and_a_target_without_location_keeps_the_place(
     assert!(third.dominant.target.distance(second.dominant.target) < 1e-6);
 }
 
+/// A target posture notates only what changes, even when that is both the handshape and the
+/// location (NGT OPEN-CL{OGEN}: a new handshape at the forehead): the orientation it does not
+/// notate is the one the hand has. Read as a sign's start, it took the default orientation
+/// (fingers out, palm toward the midline): here 90° from the hand's.
+#[test]
+fn a_target_with_a_new_handshape_and_place_keeps_the_orientation() {
+    for avatar in avatars() {
+        let mut placer = Placer::new(&avatar, Side::Right).unwrap();
+        let start = spec("hamflathand,hamextfingeru,hampalml,hamchest");
+        let manual = start.manual.as_ref().unwrap();
+        let first = placer.resolve(&avatar, None, &manual.posture, &manual.flags);
+        let change = spec("hamfinger2,hamforehead");
+        let target = &change.manual.as_ref().unwrap().posture;
+        let flags = &manual.flags;
+        let kept = placer.resolve_target(&avatar, Some(&first), target, flags);
+        let turn = kept
+            .dominant
+            .rotation
+            .angle_between(first.dominant.rotation);
+        assert!(
+            turn < 1e-4,
+            "{}: turned {:.1}°",
+            avatar.name,
+            turn.to_degrees()
+        );
+        assert!(
+            kept.dominant.label.starts_with("forehead"),
+            "{}",
+            kept.dominant.label
+        );
+        // A sign's start with both is taken as written: the default orientation.
+        let written = placer.resolve(&avatar, Some(&first), target, flags);
+        let turn = written
+            .dominant
+            .rotation
+            .angle_between(first.dominant.rotation);
+        assert!(
+            turn > 0.5,
+            "{}: turned only {:.1}°",
+            avatar.name,
+            turn.to_degrees()
+        );
+    }
+}
+
 #[test]
 fn a_tagged_location_is_found_again_by_its_name() {
     use signloom::phonology::{BodyArmLocation, BodySite, Contact, Location};

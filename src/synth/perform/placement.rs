@@ -51,9 +51,13 @@ impl PostureSource for PlacerSource<'_> {
         _now: [HandNow; 2],
         _span: Option<Span>,
     ) -> PostureGoals {
-        let resolved = self
-            .placer
-            .resolve(self.avatar, self.previous.as_ref(), posture, flags);
+        let previous = self.previous.as_ref();
+        let resolved = if initial {
+            self.placer.resolve(self.avatar, previous, posture, flags)
+        } else {
+            self.placer
+                .resolve_target(self.avatar, previous, posture, flags)
+        };
         // A target posture without a location leaves the hands where the movement took them;
         // the placer would put them back at the previous posture's location.
         let place = initial || posture.location.is_some();

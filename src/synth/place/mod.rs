@@ -38,6 +38,6 @@ mod state;
 
 pub use location::NEUTRAL_HEIGHT;
 pub use parts::{FREE_DIGIT_REACH, TIE_DISTANCE};
-pub use placer::{ORIENTATION_REPORT, Placer};
+pub use placer::{ORIENTATION_REPORT, Placer, PostureKind};
 pub use shapes::DEFAULT_HANDSHAPE;
 pub use state::{HandState, PlaceWarning, ResolvedPosture};

@@ -36,6 +36,15 @@ pub(super) struct Limb {
     pub wrist_radius: f32,
 }
 
+/// Whether a posture starts a sign or is where one of its movements ends.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum PostureKind {
+    /// A sign's initial posture: taken as written when it notates a handshape and a location.
+    Start,
+    /// A target posture (`tgt_motion`): it notates only what changes.
+    Target,
+}
+
 /// Resolves postures on one avatar for a signer with a given dominant hand, solves the arms
 /// for them and writes them into poses. It caches solved handshapes (so a sign re-synthesized
 /// on every keystroke pays nothing for shapes already seen) and remembers locations tagged
@@ -136,8 +145,9 @@ impl Placer {
         self.dominant == Side::Left
     }
 
-    /// Resolve `posture` of a sign with `flags`, `previous` being the posture before it in
-    /// the same performance (for hold-over, and for a target that keeps its location).
+    /// Resolve `posture`, the start of a sign with `flags`, `previous` being the posture
+    /// before it in the same performance (for hold-over, and for what a sequence's next sign
+    /// does not notate).
     pub fn resolve(
         &mut self,
         avatar: &Avatar,
@@ -145,7 +155,20 @@ impl Placer {
         posture: &Posture,
         flags: &SignFlags,
     ) -> ResolvedPosture {
-        super::resolve::resolve(self, avatar, previous, posture, flags)
+        super::resolve::resolve(self, avatar, previous, posture, flags, PostureKind::Start)
+    }
+
+    /// Resolve `posture`, where a movement of a sign with `flags` ends (a `tgt_motion`'s),
+    /// from `previous`, the posture the movement leaves: what the target does not notate
+    /// (an orientation, the location) stays as it was there.
+    pub fn resolve_target(
+        &mut self,
+        avatar: &Avatar,
+        previous: Option<&ResolvedPosture>,
+        posture: &Posture,
+        flags: &SignFlags,
+    ) -> ResolvedPosture {
+        super::resolve::resolve(self, avatar, previous, posture, flags, PostureKind::Target)
     }
 
     /// Shape, turn and frame one hand for `config`: the handshape from the cache (`copy` is

@@ -8,7 +8,7 @@ use super::config;
 use super::location::{self, Reading};
 use super::parts::{self, HandPart};
 use super::placer::{
-    Aim, NamedPlace, Placer, Spot, move_kind, move_report, other_config, side_word,
+    Aim, NamedPlace, Placer, PostureKind, Spot, move_kind, move_report, other_config, side_word,
 };
 use super::spots::{
     Context, anchor_spot, neutral, notated, other_hand_spot, pair_first, pair_second_spot,
@@ -96,6 +96,7 @@ pub(super) fn resolve(
     previous: Option<&ResolvedPosture>,
     posture: &Posture,
     flags: &SignFlags,
+    kind: PostureKind,
 ) -> ResolvedPosture {
     let mut cx = Context {
         avatar,
@@ -113,6 +114,7 @@ pub(super) fn resolve(
         previous.map(|p| &p.dominant),
         config::dominant_config(posture, cx.left_dominant),
         posture,
+        kind,
     );
     cx.partner = Some((a_side, a_config.clone()));
     let previous_a = previous.map(|p| p.dominant.clone());
@@ -131,6 +133,7 @@ pub(super) fn resolve(
         previous_b.as_ref(),
         other_config(posture, flags, cx.left_dominant),
         posture,
+        kind,
     );
     if flags.holdover {
         b_plan = match previous_b {
@@ -248,17 +251,24 @@ fn place_second(
 const PAIR_CLEAR_ROUNDS: usize = 2;
 
 /// The configuration a posture gives a hand that was already placed. A target posture
-/// (`tgt_motion`, a movement ending somewhere) notates only what changes: a new location
-/// without a handshape, or a handshape change without a location, keeps the hand's shape
-/// and each orientation it does not notate (finger direction, palm), as performed at the
-/// previous posture. Read alone, it turned the hand to the default orientation at every
-/// target (NGT DOKTER: 88° off at the chin; VERDRIETIG's handshape change: 111°). A posture
-/// with both a handshape and a location (a sign's start) is taken as written.
-fn carried(previous: Option<&HandState>, own: HandConfig, posture: &Posture) -> HandConfig {
+/// (`tgt_motion`, a movement ending somewhere) notates only what changes, and keeps the
+/// hand's shape and each orientation it does not notate (finger direction, palm), as
+/// performed at the previous posture: read alone, it turned the hand to the default
+/// orientation at every target (NGT DOKTER: 88° off at the chin; VERDRIETIG's handshape
+/// change: 111°; OPEN-CL{OGEN}'s new handshape at the forehead, fingers out with the index
+/// nail at the skin, put the hand inside the head and the elbow over it). A sign's start
+/// with both a handshape and a location is taken as written; without one of them (the second
+/// sign of a sequence notating only a new location) it keeps the rest from the sign before.
+fn carried(
+    previous: Option<&HandState>,
+    own: HandConfig,
+    posture: &Posture,
+    kind: PostureKind,
+) -> HandConfig {
     let Some(previous) = previous.map(|p| &p.config) else {
         return own;
     };
-    if own.handshape.is_some() && posture.location.is_some() {
+    if kind == PostureKind::Start && own.handshape.is_some() && posture.location.is_some() {
         return own;
     }
     let mut config = previous.clone();
