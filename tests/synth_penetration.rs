@@ -34,6 +34,25 @@ fn deepest(gloss: &str, pair: BodyPair) -> Vec<(String, f32)> {
         .collect()
 }
 
+/// Both forearms and hands of each NGT sign in `glosses` stay out of the torso on every
+/// built-in avatar, within the metrics' tolerance.
+fn assert_forearms_and_hands_out_of_the_torso(glosses: &[&str]) {
+    for gloss in glosses {
+        for side in Side::BOTH {
+            for pair in [BodyPair::ForearmTorso(side), BodyPair::HandTorso(side)] {
+                for (avatar, depth) in deepest(gloss, pair) {
+                    assert!(
+                        depth <= PENETRATION_TOLERANCE,
+                        "{gloss} on {avatar}: {} {:.1} mm deep",
+                        pair.describe(),
+                        depth * 1e3
+                    );
+                }
+            }
+        }
+    }
+}
+
 /// Two-handed signs whose hands meet close in front of the chest or between the shoulders
 /// and the chest. Taken at that distance with the notated orientations, the wrists were
 /// inside the chest: on the default avatar with ambient motion, AARDAPPEL 65 mm of left
@@ -92,20 +111,7 @@ fn hands_whose_wrists_are_turned_into_the_chest_are_moved_out_in_front() {
 /// sign's target, VISSEN's 83 and 75 mm, PARK's forearm 33 mm.
 #[test]
 fn a_movement_toward_the_body_stops_at_it() {
-    for gloss in ["PARK", "WASMACHINE", "VISSEN"] {
-        for side in Side::BOTH {
-            for pair in [BodyPair::ForearmTorso(side), BodyPair::HandTorso(side)] {
-                for (avatar, depth) in deepest(gloss, pair) {
-                    assert!(
-                        depth <= PENETRATION_TOLERANCE,
-                        "{gloss} on {avatar}: {} {:.1} mm deep",
-                        pair.describe(),
-                        depth * 1e3
-                    );
-                }
-            }
-        }
-    }
+    assert_forearms_and_hands_out_of_the_torso(&["PARK", "WASMACHINE", "VISSEN"]);
 }
 
 /// A cross-fade between two arm solutions keeps the arms out of the torso (docs/synthesis.md
@@ -179,18 +185,5 @@ fn a_place_between_two_body_sites_is_on_the_skin() {
 /// BRUID's right hand 51 mm (default) and 41 mm (compact).
 #[test]
 fn a_hand_turned_about_its_part_keeps_the_arm_out_of_the_torso() {
-    for gloss in ["OPEN-CL{OGEN}", "BRUID"] {
-        for side in Side::BOTH {
-            for pair in [BodyPair::ForearmTorso(side), BodyPair::HandTorso(side)] {
-                for (avatar, depth) in deepest(gloss, pair) {
-                    assert!(
-                        depth <= PENETRATION_TOLERANCE,
-                        "{gloss} on {avatar}: {} {:.1} mm deep",
-                        pair.describe(),
-                        depth * 1e3
-                    );
-                }
-            }
-        }
-    }
+    assert_forearms_and_hands_out_of_the_torso(&["OPEN-CL{OGEN}", "BRUID"]);
 }

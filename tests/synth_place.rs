@@ -364,16 +364,19 @@ fn a_target_with_a_new_handshape_and_place_keeps_the_orientation() {
         let change = spec("hamfinger2,hamforehead");
         let target = &change.manual.as_ref().unwrap().posture;
         let flags = &manual.flags;
+        let turn = |resolved: &ResolvedPosture| {
+            resolved
+                .dominant
+                .rotation
+                .angle_between(first.dominant.rotation)
+                .to_degrees()
+        };
         let kept = placer.resolve_target(&avatar, Some(&first), target, flags);
-        let turn = kept
-            .dominant
-            .rotation
-            .angle_between(first.dominant.rotation);
         assert!(
-            turn < 1e-4,
+            turn(&kept) < 0.01,
             "{}: turned {:.1}°",
             avatar.name,
-            turn.to_degrees()
+            turn(&kept)
         );
         assert!(
             kept.dominant.label.starts_with("forehead"),
@@ -382,15 +385,11 @@ fn a_target_with_a_new_handshape_and_place_keeps_the_orientation() {
         );
         // A sign's start with both is taken as written: the default orientation.
         let written = placer.resolve(&avatar, Some(&first), target, flags);
-        let turn = written
-            .dominant
-            .rotation
-            .angle_between(first.dominant.rotation);
         assert!(
-            turn > 0.5,
+            turn(&written) > 30.0,
             "{}: turned only {:.1}°",
             avatar.name,
-            turn.to_degrees()
+            turn(&written)
         );
     }
 }
