@@ -32,9 +32,6 @@ pub fn fed_reference(timeline: &HandTimeline, t: f32, lead: f32, omega: f32) -> 
     let h = DIFFERENCE_STEP;
     let samples: [HandRef; 5] = std::array::from_fn(|k| timeline.eval(at + (k as f32 - 2.0) * h));
     let centre = samples[2];
-    if !samples.iter().all(HandRef::is_finite) {
-        return centre;
-    }
     let (a2, a3) = (1.0 / (omega * omega), 2.0 / (3.0 * omega * omega * omega));
     let correct = |v: [f32; 5]| -> f32 {
         let second = (v[3] - 2.0 * v[2] + v[1]) / (h * h);
@@ -62,11 +59,15 @@ pub fn fed_reference(timeline: &HandTimeline, t: f32, lead: f32, omega: f32) -> 
         let v: [f32; 5] = std::array::from_fn(|k| samples[k].shape.0[i]);
         *angle += correct(v).clamp(-MAX_ANGLE_CORRECTION, MAX_ANGLE_CORRECTION);
     }
-    HandRef {
+    let fed = HandRef {
         wrist: centre.wrist + wrist,
         rotation: (Quat::from_scaled_axis(turn) * centre.rotation).normalize(),
         shape: ShapeVector(shape.0),
         part: centre.part,
         swivel_offset: centre.swivel_offset,
-    }
+    };
+    // A sample that is not finite makes its correction not finite (NaN and infinity carry
+    // through the differences and the bounds); the plan is then fed as it is. Checked on the
+    // result: one reference instead of five.
+    if fed.is_finite() { fed } else { centre }
 }
