@@ -1,8 +1,9 @@
 //! The wrist kept out of the torso along movements, frame by frame. The placer moves places
 //! out of the torso (docs/synthesis.md §7) and transitions bow around it (`detour.rs`), but a
-//! movement is a path from its place: NGT STUDENT moves the flat hand "in", toward the body,
-//! a big step from a place close to the chest, and the arm went 15 cm into the torso. A
-//! signer's hand stops at the body. So each frame the wrist is moved out of the keep-out zone
+//! movement is a path from its place: NGT WASMACHINE's circle in front of the chest took the
+//! right forearm 102 mm into the torso, and STUDENT moves the flat hand "in", toward the body,
+//! a big step from a place close to the chest (its wrist now stops; its elbow still swings
+//! through the chest, docs/synthesis.md §11). A signer's hand stops at the body. So each frame the wrist is moved out of the keep-out zone
 //! (the IK's torso grown by the forearm's radius at the wrist and the clearance) as far as it
 //! is deeper than the hand's target moments allow, along the zone's normal at the place of the
 //! target the hand comes from (the first target before it): a hand moving into the chest stays
@@ -136,7 +137,7 @@ pub struct HandClearance {
 
 impl HandClearance {
     /// The clearances of a hand with joints `chain` along `timeline`, whose target moments
-    /// are at `times`: its wrist kept out of `wrist_zone`, its part out of `part_zone`. The
+    /// are at `times`: its wrist kept out of `zones[0]`, its part out of `zones[1]`. The
     /// wrist is allowed at a target moment as deep as it is planned there or, where the wrist
     /// cannot turn the hand as planned, as deep as `solve` (the cold point placement) puts it
     /// (a fingertip on the chest with the hand turned past the wrist's limits): the hand is
