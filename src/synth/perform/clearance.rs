@@ -3,11 +3,12 @@
 //! movement is a path from its place: NGT WASMACHINE's circle in front of the chest took the
 //! right forearm 102 mm into the torso, and STUDENT moves the flat hand "in", toward the body,
 //! a big step from a place close to the chest (its wrist now stops; its elbow still swings
-//! through the chest, docs/synthesis.md §11). A signer's hand stops at the body. So each frame the wrist is moved out of the keep-out zone
-//! (the IK's torso grown by the forearm's radius at the wrist and the clearance) as far as it
-//! is deeper than the hand's target moments allow, along the zone's normal at the place of the
-//! target the hand comes from (the first target before it): a hand moving into the chest stays
-//! in front of it instead of sliding round its side. A target whose wrist is inside (a
+//! through the chest, docs/synthesis.md §11). A signer's hand stops at the body. So each
+//! frame the wrist is moved out of the keep-out zone (the IK's torso grown by the forearm's
+//! radius at the wrist and the clearance) as far as it is deeper than the hand's target
+//! moments allow, along the zone's normal at the place of the target the hand comes from (the
+//! first target before it): a hand moving into the chest stays in front of it instead of
+//! sliding round its side. A target whose wrist is inside (a
 //! fingertip touching the chin with the fingers up) keeps that depth at its moment, and the
 //! allowance runs linearly between consecutive targets, so a touch and a brushing along the
 //! body are performed as placed.
@@ -150,14 +151,20 @@ impl HandClearance {
         solve: impl Fn(&PointRequest) -> ArmPose,
     ) -> HandClearance {
         let [wrist_zone, part_zone] = zones;
-        let solved_wrist = |reference: &HandRef, part: Vec3| {
-            solve(&PointRequest {
-                hand_point: chain.pinned(&reference.part, &reference.shape),
+        // How deep the solve puts the wrist for a part at `part`; not solved where no wrist
+        // can be inside: any wrist lies the hand point's distance from the part.
+        let solved_depth = |zone: &KeepOut, reference: &HandRef, part: Vec3| {
+            let hand_point = chain.pinned(&reference.part, &reference.shape);
+            if zone.gap(part) > hand_point.length() {
+                return 0.0;
+            }
+            let solved = solve(&PointRequest {
+                hand_point,
                 target: part,
                 hand_rotation: reference.rotation,
                 swivel_offset: reference.swivel_offset,
-            })
-            .wrist
+            });
+            zone.depth(solved.wrist)
         };
         HandClearance {
             wrist: Clearance::new(
@@ -167,7 +174,7 @@ impl HandClearance {
                 times,
                 |zone, reference, part| {
                     zone.depth(reference.wrist)
-                        .max(zone.depth(solved_wrist(reference, part)))
+                        .max(solved_depth(zone, reference, part))
                 },
             ),
             part: Clearance::new(part_zone, chain, timeline, times, |zone, _, part| {

@@ -47,15 +47,27 @@ impl KeepOut {
 
     /// How far `point` lies inside the zone (m; 0 outside) and the outward direction there.
     fn intrusion(&self, point: Vec3) -> (f32, Vec3) {
+        let (inside, direction) = self.signed_depth(point);
+        (inside.max(0.0), direction)
+    }
+
+    /// How far `point` lies inside the zone (m; negative outside: the gap to its surface) and
+    /// the outward direction there.
+    fn signed_depth(&self, point: Vec3) -> (f32, Vec3) {
         let closest = closest_points_on_segments(point, point, self.zone.a, self.zone.b);
         let away = point - closest.on_second;
         let direction = away.normalize_or(FORWARD);
-        ((self.zone.radius - away.length()).max(0.0), direction)
+        (self.zone.radius - away.length(), direction)
     }
 
     /// How far `point` lies inside the zone (m; 0 outside).
     pub fn depth(&self, point: Vec3) -> f32 {
         self.intrusion(point).0
+    }
+
+    /// How far `point` lies outside the zone (m; 0 inside).
+    pub fn gap(&self, point: Vec3) -> f32 {
+        (-self.signed_depth(point).0).max(0.0)
     }
 
     /// The zone's outward normal at `point` (forward on the axis itself).
@@ -149,6 +161,19 @@ mod tests {
         // The ends are where they were.
         assert_eq!(bulge(0.0), 0.0);
         assert!(bulge(1.0).abs() < 1e-6);
+    }
+
+    #[test]
+    fn depth_inside_and_gap_outside_are_measured_from_the_surface() {
+        let keep_out = KeepOut::new(&torso(), 0.04, 0.01);
+        let radius = torso().radius + 0.05;
+        let axis = Vec3::new(0.0, 1.2, 0.0);
+        let inside = axis + Vec3::Z * (radius - 0.02);
+        let outside = axis + Vec3::Z * (radius + 0.03);
+        assert!((keep_out.depth(inside) - 0.02).abs() < 1e-5);
+        assert_eq!(keep_out.gap(inside), 0.0);
+        assert!((keep_out.gap(outside) - 0.03).abs() < 1e-5);
+        assert_eq!(keep_out.depth(outside), 0.0);
     }
 
     #[test]
