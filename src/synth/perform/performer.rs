@@ -231,6 +231,13 @@ impl Performer {
             times.sort_by(f32::total_cmp);
             times
         });
+        // Hand `k`'s point solve, cold: what the clearance measures targets with and what each
+        // frame shows before the cross-fade.
+        let placement = |k: usize| {
+            move |request: &PointRequest| {
+                place_hand_point_from(&self.hands[k].rig, &self.environment, request, None)
+            }
+        };
         let clearance: [HandClearance; 2] = [0, 1].map(|k| {
             let hand = &self.hands[k];
             HandClearance::new(
@@ -238,7 +245,7 @@ impl Performer {
                 &hand.chain,
                 score.hand(hand.side),
                 &target_times[k],
-                |request| place_hand_point_from(&hand.rig, &self.environment, request, None),
+                placement(k),
             )
         });
         // How far each hand's wrist moved into this frame (m): a hand passing a target
@@ -271,9 +278,7 @@ impl Performer {
                     hand_rotation: now.rotation,
                     swivel_offset: now.swivel_offset,
                 };
-                let (request, fresh) = clearance[k].place(t, planned, now.wrist, |request| {
-                    place_hand_point_from(&hand.rig, &self.environment, request, None)
-                });
+                let (request, fresh) = clearance[k].place(t, planned, now.wrist, placement(k));
                 let next = target_times[k].partition_point(|&m| m <= t);
                 let until_target = target_times[k].get(next).map_or(f32::INFINITY, |m| m - t);
                 let arm = continuity[k].solve(
