@@ -1,13 +1,14 @@
 //! Elbows are not raised over the shoulder with the forearm hanging from them, a pose signers
 //! take only to reach above the head, nor brought across the body's midline
 //! (docs/synthesis.md §4, §7): the swivel search weighs an elbow's height over the shoulder
-//! and its nearness to the midline, and a hand at the face does not count its own wrist as
-//! the forearm running into the head.
+//! and its nearness to the midline (or, under a hand out at its side, in front of the
+//! sternum), and a hand at the face does not count its own wrist as the forearm running into
+//! the head.
 
 mod perform_support;
 
 use glam::Vec3;
-use perform_support::{avatars, joint, ngt, performed};
+use perform_support::{avatars, hamnosys, joint, ngt, performed};
 use signloom::avatar::{Avatar, default_avatar};
 use signloom::synth::Animation;
 
@@ -118,6 +119,63 @@ fn elbows_stay_on_their_own_side_of_the_midline() {
                 "{gloss} on {}: an elbow {:.0} mm past the midline",
                 avatar.name,
                 crossing * 1000.0
+            );
+        }
+    }
+}
+
+/// Frames × arms of `animation` whose elbow is tucked in front of the chest under a hand out
+/// at its side: the elbow within 5 cm of the midline, the wrist more than 5 cm further out.
+fn tucked_frames(avatar: &Avatar, animation: &Animation) -> usize {
+    let rest = avatar
+        .skeleton
+        .forward_kinematics(&signloom::avatar::Pose::rest(&avatar.skeleton));
+    let centre = |name: &str| rest.point(joint(avatar, name), Vec3::ZERO);
+    let midline = centre("l_sternoclavicular").lerp(centre("r_sternoclavicular"), 0.5);
+    let left = (centre("l_shoulder") - midline).normalize();
+    let arms = [
+        ("l_elbow", "l_radiocarpal", left),
+        ("r_elbow", "r_radiocarpal", -left),
+    ]
+    .map(|(e, w, out)| (joint(avatar, e), joint(avatar, w), out));
+    animation
+        .frames()
+        .iter()
+        .map(|pose| {
+            let world = avatar.skeleton.forward_kinematics(pose);
+            arms.iter()
+                .filter(|(e, w, out)| {
+                    let (e, w) = (world.point(*e, Vec3::ZERO), world.point(*w, Vec3::ZERO));
+                    (e - midline).dot(*out) < 0.05 && (w - e).dot(*out) > 0.05
+                })
+                .count()
+        })
+        .sum()
+}
+
+/// A hand at its own shoulder or cheek with a hard orientation: chosen for the wrist alone,
+/// the elbow came in front of the sternum with the forearm pointing out across the chest.
+/// NGT VERVANGEN's right elbow (a pinch beside the right shoulder, fingers out-right) came
+/// within 4 cm of the midline, and the cross-fade out of it took the upper arm 15 cm into
+/// the chest; hearai's two index hands at the cheeks, fingers right, the left elbow 35 mm
+/// from the midline and the upper arm 16 mm into the torso. An elbow tucked in under a hand further out now
+/// costs the swivel search and the held-rotation choice 10 rad per metre.
+#[test]
+fn an_elbow_is_not_tucked_in_front_of_the_chest_under_a_hand_at_its_side() {
+    let hearai = "hamparbegin,hamfinger2,hamthumbacrossmod,hamplus,hamflathand,\
+                  hamfingerstraightmod,hambetween,hamfist,hamparend,hamextfingerr,hampalmd,\
+                  hamcheek,hammovedo";
+    let signs = [
+        ("VERVANGEN", ngt("VERVANGEN").remove(0)),
+        ("hearai NDomHanBF2-0", hamnosys(hearai)),
+    ];
+    for (name, sign) in &signs {
+        for avatar in avatars() {
+            let frames = tucked_frames(&avatar, &performed(&avatar, sign));
+            assert_eq!(
+                frames, 0,
+                "{name} on {}: {frames} tucked-elbow frames",
+                avatar.name
             );
         }
     }

@@ -117,6 +117,8 @@ fn a_movement_toward_the_body_stops_at_it() {
 /// A cross-fade between two arm solutions keeps the arms out of the torso (docs/synthesis.md
 /// §8, Arm continuity). Its bridge solved with the clearance off: at 60 fps on the default
 /// avatar NGT BIJVOORBEELD's and PRIJS's arms went 32 mm into the torso, ZWEMBAND's 27 mm.
+/// A fade out of an elbow tucked in front of the sternum swung the upper arm through the
+/// chest: VERVANGEN's 154 mm, VERPLEEGKUNDIGE's 114 mm (the elbow's cost, §7).
 #[test]
 fn a_cross_fade_keeps_the_arms_out_of_the_torso() {
     let options = PerformOptions {
@@ -124,7 +126,13 @@ fn a_cross_fade_keeps_the_arms_out_of_the_torso() {
         ..still()
     };
     let avatar = default_avatar();
-    for gloss in ["BIJVOORBEELD", "PRIJS", "ZWEMBAND"] {
+    for gloss in [
+        "BIJVOORBEELD",
+        "PRIJS",
+        "ZWEMBAND",
+        "VERVANGEN",
+        "VERPLEEGKUNDIGE",
+    ] {
         let sign = ngt(gloss).remove(0);
         let mut performer = Performer::new(&avatar).expect("built-in avatar");
         let animation = performer.perform(std::slice::from_ref(&sign), &options);

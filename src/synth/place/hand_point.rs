@@ -67,6 +67,18 @@ const ELBOW_RAISE_COST: f32 = 3.5;
 const ELBOW_MIDLINE_COST: f32 = 10.0;
 /// How near the body's midline an elbow comes before that costs (m): 5 cm.
 const MIDLINE_MARGIN: f32 = 0.05;
+/// Orientation error (radians) a metre of elbow tucked in toward the midline under a hand
+/// out to its side is worth: 10, counted up to [`TUCKED_BAND`]. The forearm then points out
+/// across the chest from an elbow in front of the sternum, a posture no signer takes for a
+/// hand at its own shoulder or cheek; chosen for the wrist alone it put NGT VERVANGEN's
+/// right elbow 4 cm from the midline and the cross-fade out of it 15 cm into the chest, and
+/// the left arms of hearai's two hands at the cheeks into the torso (hearai penetration
+/// warnings 70 → 11 signs, NGT 343 → 331, for finger-direction p90 49.7° → 57.6° and
+/// 32.3° → 32.9°).
+const ELBOW_TUCKED_COST: f32 = 10.0;
+/// How near the midline (m) an elbow under a hand further out costs: 15 cm, about the
+/// width of the chest's front either side of the sternum.
+const TUCKED_BAND: f32 = 0.15;
 /// Cost of an arm that runs into the body where the rules' arm did not: more than any
 /// orientation error.
 const COLLISION_COST: f32 = 10.0;
@@ -86,12 +98,19 @@ pub struct PointRequest {
 }
 
 /// What an elbow out of a signer's way costs, in radians of orientation error: raised
-/// over the shoulder ([`ELBOW_RAISE_COST`] per metre above it), or brought within
-/// [`MIDLINE_MARGIN`] of the body's midline or past it ([`ELBOW_MIDLINE_COST`] per metre).
+/// over the shoulder ([`ELBOW_RAISE_COST`] per metre above it), brought within
+/// [`MIDLINE_MARGIN`] of the body's midline or past it ([`ELBOW_MIDLINE_COST`] per metre),
+/// or tucked in within [`TUCKED_BAND`] of the midline with the wrist further out
+/// ([`ELBOW_TUCKED_COST`] per metre, of the lesser of the two distances: an elbow in front
+/// of the sternum is natural when the hand crosses the body, not when it is out at its own
+/// side).
 fn elbow_cost(rig: &ArmRig, arm: &ArmPose) -> f32 {
-    let outward = (arm.elbow - rig.midline).dot(rig.body.outward(rig.side));
+    let outward_axis = rig.body.outward(rig.side);
+    let outward = (arm.elbow - rig.midline).dot(outward_axis);
+    let wrist_further_out = (arm.wrist - arm.elbow).dot(outward_axis);
     ELBOW_RAISE_COST * (arm.elbow - arm.shoulder).dot(rig.body.up).max(0.0)
         + ELBOW_MIDLINE_COST * (MIDLINE_MARGIN - outward).max(0.0)
+        + ELBOW_TUCKED_COST * wrist_further_out.min(TUCKED_BAND - outward).max(0.0)
 }
 
 /// The seed's swivel angle for a wrist at `wrist`, plus `offset`; `None` (the rules alone)
