@@ -195,3 +195,24 @@ fn a_place_between_two_body_sites_is_on_the_skin() {
 fn a_hand_turned_about_its_part_keeps_the_arm_out_of_the_torso() {
     assert_forearms_and_hands_out_of_the_torso(&["OPEN-CL{OGEN}", "BRUID"]);
 }
+
+/// A hand reaching across to the other side of the body close in front of it, where no elbow
+/// keeps the arm clear of the torso within the shoulder's limits, is placed further forward
+/// (docs/synthesis.md §7, "Moved out of the torso"), and the move is reported. Before, NGT
+/// MAAG's right forearm went 8.7 mm into the torso (default avatar, no ambient motion); with
+/// ambient motion at 30 fps BOODSCHAPPEN's 7.8 mm and VOORSTELLEN-CL{PERSOON}'s 34.8 mm.
+#[test]
+fn a_hand_whose_arm_cannot_clear_the_body_is_placed_further_forward() {
+    let glosses = ["MAAG", "BOODSCHAPPEN", "VOORSTELLEN-CL{PERSOON}"];
+    assert_forearms_and_hands_out_of_the_torso(&glosses);
+    for gloss in glosses {
+        let animation = performed(&default_avatar(), &ngt(gloss).remove(0));
+        assert!(
+            animation
+                .warnings
+                .iter()
+                .any(|w| w.message.contains("mm forward: there, no elbow position")),
+            "{gloss}: the move is not reported"
+        );
+    }
+}

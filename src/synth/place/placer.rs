@@ -355,6 +355,26 @@ impl Placer {
             }
         }
         if movable
+            && arm.constraints_violated
+            && let Some((forward, placed)) =
+                self.clear_forward(side, part.point, rotation, spot.target)
+        {
+            spot.target += forward;
+            (swivel_offset, arm) = placed;
+            if forward.length() > move_report(body_contact) {
+                warnings.push(PlaceWarning::hand(
+                    move_kind(body_contact),
+                    side,
+                    format!(
+                        "{} ({}) is moved {:.0} mm forward: there, no elbow position keeps the arm clear of the body within the shoulder's limits",
+                        spot.label,
+                        side_word(side),
+                        forward.length() * 1e3
+                    ),
+                ));
+            }
+        }
+        if movable
             && !(body_contact || contact)
             && let Some((by, placed)) = self.turn_nudge(side, part.point, rotation, spot.target)
         {
@@ -420,6 +440,11 @@ const DEAD_ZONE_MARGIN: f32 = 0.015;
 /// notated place).
 const FORWARD_STEP: f32 = 0.02;
 const FORWARD_STEPS: usize = 10;
+
+/// Steps of [`FORWARD_STEP`] a place may move forward so that an elbow keeps the arm clear
+/// ([`Placer::clear_forward`]): five, 10 cm, the depth of a hand held in front of the body
+/// instead of against it.
+const CLEAR_FORWARD_STEPS: usize = 5;
 
 /// Rounds of moving a spot out of the torso ([`Placer::wrist_push`]): the wrist moves with
 /// the target when the rotation is reached, so one round suffices; a second absorbs a
@@ -508,6 +533,27 @@ impl Placer {
             }
         }
         (forward != Vec3::ZERO && !misses(&placed.1, target + forward)).then_some((forward, placed))
+    }
+
+    /// Where in front of `target` some elbow keeps the `side` arm clear of the torso and head
+    /// within the shoulder's limits, when none does at `target` (the move and the placement
+    /// there); `None` when nowhere within [`CLEAR_FORWARD_STEPS`] steps does. A hand reaching
+    /// across to the other side of the body close in front of it has its forearm along the
+    /// chest: NGT SLEPEN's left hand meets the right at the right side of the stomach, and its
+    /// forearm was 148 mm inside the torso.
+    fn clear_forward(
+        &self,
+        side: Side,
+        hand_point: Vec3,
+        rotation: Quat,
+        target: Vec3,
+    ) -> Option<(Vec3, (f32, ArmPose))> {
+        let step = self.limb(side).rig.body.forward * FORWARD_STEP;
+        (1..=CLEAR_FORWARD_STEPS).find_map(|k| {
+            let forward = step * k as f32;
+            let placed = self.solve_placed(side, hand_point, target + forward, rotation);
+            (!placed.1.constraints_violated).then_some((forward, placed))
+        })
     }
 
     /// How far the wrist of the `side` hand, wanted at `wrist`, must move forward to be
