@@ -88,7 +88,12 @@ pub fn preferred_swivel(
 
 /// How badly swivel `psi` violates the constraints (0 = acceptable): penetration depths
 /// into the clearance zones plus shoulder limit excess (metres and radians added; both are
-/// only compared with 0 or with each other for the same arm).
+/// only compared with 0 or with each other for the same arm). Every term is ≥ 0, so once the
+/// sum reaches `bound` the rest is left out: the search only asks whether a swivel is
+/// acceptable and whether it is less bad than the least so far, and a partial sum at or over
+/// that answers both as the whole would. A search that finds no acceptable swivel tries all
+/// 61, and most of them are already worse than the least on the torso alone.
+#[allow(clippy::too_many_arguments)]
 fn violation(
     family: &SwivelFamily,
     shoulder: Vec3,
@@ -97,6 +102,7 @@ fn violation(
     side: Side,
     body: &BodyAxes,
     limits: &SwivelConstraints,
+    bound: f32,
 ) -> f32 {
     let solution = family.at(psi);
     let elbow = solution.elbow;
@@ -112,6 +118,9 @@ fn violation(
         .max(0.0);
         v += (limits.forearm_radius + limits.clearance - torso.segment_distance(elbow, fore_mid))
             .max(0.0);
+        if v >= bound {
+            return v;
+        }
     }
     if let Some(head) = &limits.head {
         // The wrist's own nearness to the head is the notation's (a hand at the face, the
@@ -121,6 +130,9 @@ fn violation(
         let wanted = limits.forearm_radius + limits.clearance;
         let allowed = wanted.min(head.segment_distance(wrist, wrist));
         v += (allowed - head.segment_distance(elbow, wrist)).max(0.0);
+        if v >= bound {
+            return v;
+        }
     }
     let angles = ShoulderAngles::from_rotation(
         solution.shoulder_rotation,
@@ -145,8 +157,10 @@ pub fn choose_swivel(
     limits: &SwivelConstraints,
 ) -> SwivelChoice {
     let family = SwivelFamily::new(circle, shoulder, rest);
-    let bad = |psi: f32| violation(&family, shoulder, rest, psi, side, body, limits);
-    if bad(preferred) == 0.0 {
+    let bad =
+        |psi: f32, bound: f32| violation(&family, shoulder, rest, psi, side, body, limits, bound);
+    let at_preferred = bad(preferred, f32::INFINITY);
+    if at_preferred == 0.0 {
         return SwivelChoice {
             swivel: preferred,
             preferred,
@@ -155,17 +169,18 @@ pub fn choose_swivel(
         };
     }
     let steps = (SEARCH_SPAN / SEARCH_STEP) as usize;
-    let mut least = (bad(preferred), preferred);
+    let mut least = (at_preferred, preferred);
     for k in 1..=steps {
         // Outward first: the seed's rule moves the elbow away from the body.
         for dir in [1.0, -1.0] {
             let psi = preferred + dir * k as f32 * SEARCH_STEP;
-            let b = bad(psi);
+            // `least.0` > 0 here, so a sum cut off at it is neither 0 nor less than it.
+            let b = bad(psi, least.0);
             if b == 0.0 {
                 let (mut infeasible_psi, mut ok) = (psi - dir * SEARCH_STEP, psi);
                 for _ in 0..REFINE_ROUNDS {
                     let mid = 0.5 * (infeasible_psi + ok);
-                    if bad(mid) == 0.0 {
+                    if bad(mid, f32::MIN_POSITIVE) == 0.0 {
                         ok = mid
                     } else {
                         infeasible_psi = mid
