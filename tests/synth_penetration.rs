@@ -1,7 +1,8 @@
 //! The arms stay out of the torso in real NGT signs, on both built-in avatars, measured by
 //! `metrics::report` (the same capsules as the corpus table, docs/synthesis.md §9):
-//! hands meeting in front of the chest are moved out until the wrists clear it (§7), and a
-//! "between" place on the body is on the skin, not inside it.
+//! hands meeting in front of the chest are moved out until the wrists clear it (§7), a
+//! "between" place on the body is on the skin, not inside it, and movements keep the wrist
+//! out of the torso and the neck (§8).
 
 mod perform_support;
 
@@ -214,5 +215,25 @@ fn a_hand_whose_arm_cannot_clear_the_body_is_placed_further_forward() {
                 .any(|w| w.message.contains("mm forward: there, no elbow position")),
             "{gloss}: the move is not reported"
         );
+    }
+}
+
+/// A movement from a place at the shoulder or beside the head that runs across at its depth
+/// passes the neck, which the torso proxy does not cover (it ends at the chest): the wrist
+/// keeps out of the neck as it does out of the torso, round in front of it
+/// (docs/synthesis.md §8). Before, without ambient motion, NGT ALWEER's right hand went
+/// 71 / 72 mm into the head capsule (default / compact avatar) and HERFST's 79 / 76 mm; now
+/// 21–26 mm, about what a hand at the face has in that capsule (it stands 16 mm proud of the
+/// jaw).
+#[test]
+fn a_hand_passing_the_neck_goes_round_in_front_of_it() {
+    for gloss in ["ALWEER", "HERFST"] {
+        for (avatar, depth) in deepest(gloss, BodyPair::HandHead(Side::Right)) {
+            assert!(
+                depth < 0.035,
+                "{gloss} on {avatar}: the right hand {:.1} mm into the head",
+                depth * 1e3
+            );
+        }
     }
 }

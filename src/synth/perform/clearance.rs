@@ -18,6 +18,13 @@
 //! solved wrist is elsewhere, and a part the plan takes into the body drags the forearm after
 //! it. So [`HandClearance`] also keeps the part out of the torso itself, and moves the whole
 //! hand out by what the solved wrist still intrudes, solving once more.
+//!
+//! The torso proxy ends at the chest, and a movement from a place at the shoulder or beside
+//! the head can run through the neck: NGT ALWEER's two fingers go left from the right
+//! shoulder top at its depth, HERFST's hands down and across from beside the head, and the
+//! fingers went 70–84 mm into the chin. So the wrist also keeps out of the avatar's neck
+//! capsule, grown alike, with the same target allowances, pushed round it along its normal
+//! at the wrist.
 
 use glam::Vec3;
 
@@ -51,6 +58,10 @@ pub struct Clearance {
     keep_out: Option<KeepOut>,
     /// In time order.
     moments: Vec<Moment>,
+    /// Pushed out along the zone's normal at the point itself, not at the target's place: a
+    /// hand passing the neck goes round in front of it (the torso's normal at the target
+    /// keeps a hand moving into the chest in front of it instead of sliding round its side).
+    radial: bool,
 }
 
 impl Clearance {
@@ -83,7 +94,11 @@ impl Clearance {
             })
             .unwrap_or_default();
         moments.sort_by(|a, b| a.time.total_cmp(&b.time));
-        Clearance { keep_out, moments }
+        Clearance {
+            keep_out,
+            moments,
+            radial: false,
+        }
     }
 
     /// How deep in the zone the kept point may be at `t` (m).
@@ -116,8 +131,8 @@ impl Clearance {
         };
         let from = self.moments.partition_point(|m| m.time <= t);
         let out = match self.moments.get(from.saturating_sub(1)) {
-            Some(moment) => moment.out,
-            None => zone.outward(point),
+            Some(moment) if !self.radial => moment.out,
+            _ => zone.outward(point),
         };
         zone.push_out(point, out, self.allowed(t))
     }
@@ -128,29 +143,39 @@ impl Clearance {
 /// within the clearance.
 const SOLVED_WRIST_PUSH: f32 = 1e-3;
 
-/// One hand's clearances: the wrist out of the zone its end of the forearm needs, the notated
-/// hand part out of the torso.
+/// The zones one hand keeps out of (none: that one is not checked).
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct Zones {
+    /// Around the torso, for the wrist (grown by the forearm's radius there).
+    pub wrist: Option<KeepOut>,
+    /// The torso itself, for the notated hand part.
+    pub part: Option<KeepOut>,
+    /// Around the neck, for the wrist (grown alike).
+    pub neck: Option<KeepOut>,
+}
+
+/// One hand's clearances: the wrist out of the zones its end of the forearm needs around
+/// the torso and the neck, the notated hand part out of the torso.
 #[derive(Clone, Debug, PartialEq)]
 pub struct HandClearance {
     wrist: Clearance,
     part: Clearance,
+    neck: Clearance,
 }
 
 impl HandClearance {
     /// The clearances of a hand with joints `chain` along `timeline`, whose target moments
-    /// are at `times`: its wrist kept out of `zones[0]`, its part out of `zones[1]`. The
-    /// wrist is allowed at a target moment as deep as it is planned there or, where the wrist
+    /// are at `times`, kept out of `zones`. The wrist is allowed at a target moment as deep as it is planned there or, where the wrist
     /// cannot turn the hand as planned, as deep as `solve` (the cold point placement) puts it
     /// (a fingertip on the chest with the hand turned past the wrist's limits): the hand is
     /// placed on its target whatever the pushes between targets do.
     pub fn new(
-        zones: [Option<KeepOut>; 2],
+        zones: Zones,
         chain: &HandChain,
         timeline: &HandTimeline,
         times: &[f32],
         solve: impl Fn(&PointRequest) -> ArmPose,
     ) -> HandClearance {
-        let [wrist_zone, part_zone] = zones;
         // How deep the solve puts the wrist for a part at `part`; not solved where no wrist
         // can be inside: any wrist lies the hand point's distance from the part.
         let solved_depth = |zone: &KeepOut, reference: &HandRef, part: Vec3| {
@@ -166,18 +191,17 @@ impl HandClearance {
             });
             zone.depth(solved.wrist)
         };
+        let wrist_depth = |zone: &KeepOut, reference: &HandRef, part: Vec3| {
+            zone.depth(reference.wrist)
+                .max(solved_depth(zone, reference, part))
+        };
         HandClearance {
-            wrist: Clearance::new(
-                wrist_zone,
-                chain,
-                timeline,
-                times,
-                |zone, reference, part| {
-                    zone.depth(reference.wrist)
-                        .max(solved_depth(zone, reference, part))
-                },
-            ),
-            part: Clearance::new(part_zone, chain, timeline, times, |zone, _, part| {
+            wrist: Clearance::new(zones.wrist, chain, timeline, times, wrist_depth),
+            neck: Clearance {
+                radial: true,
+                ..Clearance::new(zones.neck, chain, timeline, times, wrist_depth)
+            },
+            part: Clearance::new(zones.part, chain, timeline, times, |zone, _, part| {
                 zone.depth(part)
             }),
         }
@@ -194,9 +218,10 @@ impl HandClearance {
     ) -> (PointRequest, ArmPose) {
         let mut request = planned;
         request.target += self.wrist.push(t, wrist);
+        request.target += self.neck.push(t, wrist + (request.target - planned.target));
         request.target += self.part.push(t, request.target);
         let arm = solve(&request);
-        let push = self.wrist.push(t, arm.wrist);
+        let push = self.wrist.push(t, arm.wrist) + self.neck.push(t, arm.wrist);
         if push.length() <= SOLVED_WRIST_PUSH {
             return (request, arm);
         }
@@ -235,6 +260,7 @@ mod tests {
                     out: Vec3::Z,
                 })
                 .collect(),
+            radial: false,
         }
     }
 

@@ -7,7 +7,7 @@ use glam::{Quat, Vec3};
 
 use super::ambient::Ambient;
 use super::channels::{ChannelDynamics, HandChannels};
-use super::clearance::HandClearance;
+use super::clearance::{HandClearance, Zones};
 use super::continuity::ArmContinuity;
 use super::detour::KeepOut;
 use super::feedforward::fed_reference;
@@ -19,7 +19,8 @@ use super::reference::HandRef;
 use super::score::{Score, ScoreContext, build_score};
 use super::shape::ShapeVector;
 use super::sizes::Sizes;
-use crate::avatar::{Avatar, Pose};
+use crate::avatar::{Avatar, Pose, Shape};
+use crate::metrics::Capsule;
 use crate::metrics::body::forearm_wrist_radius;
 use crate::synth::Side;
 use crate::synth::animation::{Animation, SynthWarning, TargetMark, WarningKind};
@@ -165,12 +166,34 @@ impl Performer {
     /// transition or a movement brings near the torso, and its radius there is the avatar's
     /// forearm's at the wrist.
     fn keep_out(&self, k: usize) -> Option<KeepOut> {
-        let hand = &self.hands[k];
-        let wrist_radius =
-            forearm_wrist_radius(&self.avatar, hand.side).unwrap_or(hand.rig.forearm_radius);
         self.environment
             .torso
-            .map(|torso| KeepOut::new(&torso, wrist_radius, self.environment.clearance))
+            .map(|torso| KeepOut::new(&torso, self.wrist_radius(k), self.environment.clearance))
+    }
+
+    /// Hand `k`'s forearm radius at the wrist (m).
+    fn wrist_radius(&self, k: usize) -> f32 {
+        let hand = &self.hands[k];
+        forearm_wrist_radius(&self.avatar, hand.side).unwrap_or(hand.rig.forearm_radius)
+    }
+
+    /// The zone hand `k`'s wrist keeps out of around the neck: the avatar's neck capsule
+    /// (its wider end's radius) grown as the torso's is.
+    fn neck_keep_out(&self, k: usize) -> Option<KeepOut> {
+        let part = self.avatar.geometry.part("neck")?;
+        match self.avatar.geometry.rest_shape(part) {
+            Shape::Capsule {
+                a,
+                b,
+                radius_a,
+                radius_b,
+            } => Some(KeepOut::new(
+                &Capsule::new(a, b, radius_a.max(radius_b)),
+                self.wrist_radius(k),
+                self.environment.clearance,
+            )),
+            _ => None,
+        }
     }
 
     /// The zone a hand's pinned part keeps out of: the torso itself (see `clearance.rs`).
@@ -241,7 +264,11 @@ impl Performer {
         let clearance: [HandClearance; 2] = [0, 1].map(|k| {
             let hand = &self.hands[k];
             HandClearance::new(
-                [self.keep_out(k), self.part_keep_out()],
+                Zones {
+                    wrist: self.keep_out(k),
+                    part: self.part_keep_out(),
+                    neck: self.neck_keep_out(k),
+                },
                 &hand.chain,
                 score.hand(hand.side),
                 &target_times[k],
