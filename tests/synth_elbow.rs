@@ -77,15 +77,21 @@ fn few_real_signs_raise_an_elbow_over_the_shoulder() {
     );
 }
 
-/// How far (m) an elbow of `animation` comes past the body's midline toward the other side
-/// at worst (negative: how near it stays to it).
-fn midline_crossing(avatar: &Avatar, animation: &Animation) -> f32 {
+/// A point of the body's midline at rest (between the sternoclavicular joints) and the
+/// direction out to the avatar's left from it.
+fn midline_and_left(avatar: &Avatar) -> (Vec3, Vec3) {
     let rest = avatar
         .skeleton
         .forward_kinematics(&signloom::avatar::Pose::rest(&avatar.skeleton));
     let centre = |name: &str| rest.point(joint(avatar, name), Vec3::ZERO);
     let midline = centre("l_sternoclavicular").lerp(centre("r_sternoclavicular"), 0.5);
-    let outward = (centre("l_shoulder") - midline).normalize();
+    (midline, (centre("l_shoulder") - midline).normalize())
+}
+
+/// How far (m) an elbow of `animation` comes past the body's midline toward the other side
+/// at worst (negative: how near it stays to it).
+fn midline_crossing(avatar: &Avatar, animation: &Animation) -> f32 {
+    let (midline, outward) = midline_and_left(avatar);
     let (left, right) = (joint(avatar, "l_elbow"), joint(avatar, "r_elbow"));
     animation
         .frames()
@@ -127,12 +133,7 @@ fn elbows_stay_on_their_own_side_of_the_midline() {
 /// Frames × arms of `animation` whose elbow is tucked in front of the chest under a hand out
 /// at its side: the elbow within 5 cm of the midline, the wrist more than 5 cm further out.
 fn tucked_frames(avatar: &Avatar, animation: &Animation) -> usize {
-    let rest = avatar
-        .skeleton
-        .forward_kinematics(&signloom::avatar::Pose::rest(&avatar.skeleton));
-    let centre = |name: &str| rest.point(joint(avatar, name), Vec3::ZERO);
-    let midline = centre("l_sternoclavicular").lerp(centre("r_sternoclavicular"), 0.5);
-    let left = (centre("l_shoulder") - midline).normalize();
+    let (midline, left) = midline_and_left(avatar);
     let arms = [
         ("l_elbow", "l_radiocarpal", left),
         ("r_elbow", "r_radiocarpal", -left),

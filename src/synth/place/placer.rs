@@ -318,18 +318,13 @@ impl Placer {
             {
                 spot.target += forward;
                 (swivel_offset, arm) = placed;
-                if forward.length() > move_report(body_contact) {
-                    warnings.push(PlaceWarning::hand(
-                        move_kind_for_reach(body_contact),
-                        side,
-                        format!(
-                            "{} ({}) is moved {:.0} mm forward: turned as notated, the hand cannot reach it so near the shoulder",
-                            spot.label,
-                            side_word(side),
-                            forward.length() * 1e3
-                        ),
-                    ));
-                }
+                report_move(
+                    warnings,
+                    (move_kind_for_reach(body_contact), body_contact),
+                    (side, &spot.label),
+                    forward.length(),
+                    "forward: turned as notated, the hand cannot reach it so near the shoulder",
+                );
             }
             let start = spot.target;
             for _ in 0..CLEAR_ROUNDS {
@@ -340,19 +335,13 @@ impl Placer {
                 spot.target += push;
                 (swivel_offset, arm) = solve(spot.target);
             }
-            let moved = spot.target.distance(start);
-            if moved > move_report(body_contact) {
-                warnings.push(PlaceWarning::hand(
-                    move_kind(body_contact),
-                    side,
-                    format!(
-                        "{} ({}) is moved {:.0} mm out from the body: turned as notated, the wrist would be inside the torso",
-                        spot.label,
-                        side_word(side),
-                        moved * 1e3
-                    ),
-                ));
-            }
+            report_move(
+                warnings,
+                (move_kind(body_contact), body_contact),
+                (side, &spot.label),
+                spot.target.distance(start),
+                "out from the body: turned as notated, the wrist would be inside the torso",
+            );
         }
         if movable
             && arm.constraints_violated
@@ -361,18 +350,13 @@ impl Placer {
         {
             spot.target += forward;
             (swivel_offset, arm) = placed;
-            if forward.length() > move_report(body_contact) {
-                warnings.push(PlaceWarning::hand(
-                    move_kind(body_contact),
-                    side,
-                    format!(
-                        "{} ({}) is moved {:.0} mm forward: there, no elbow position keeps the arm clear of the body within the shoulder's limits",
-                        spot.label,
-                        side_word(side),
-                        forward.length() * 1e3
-                    ),
-                ));
-            }
+            report_move(
+                warnings,
+                (move_kind(body_contact), body_contact),
+                (side, &spot.label),
+                forward.length(),
+                "forward: there, no elbow position keeps the arm clear of the body within the shoulder's limits",
+            );
         }
         if movable
             && !(body_contact || contact)
@@ -400,6 +384,29 @@ impl Placer {
         };
         report_misses(&state, contact, warnings);
         state
+    }
+}
+
+/// Report that the `side` hand's place `label` is moved by `distance` (m) and `how`, as a
+/// warning of `kind` (the notation asking for the hand close to the body or not), when the
+/// move is more than [`move_report`] allows.
+fn report_move(
+    warnings: &mut Vec<PlaceWarning>,
+    (kind, body_contact): (WarningKind, bool),
+    (side, label): (Side, &str),
+    distance: f32,
+    how: &str,
+) {
+    if distance > move_report(body_contact) {
+        warnings.push(PlaceWarning::hand(
+            kind,
+            side,
+            format!(
+                "{label} ({}) is moved {:.0} mm {how}",
+                side_word(side),
+                distance * 1e3
+            ),
+        ));
     }
 }
 
