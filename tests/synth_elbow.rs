@@ -9,7 +9,7 @@ mod perform_support;
 
 use glam::Vec3;
 use perform_support::{avatars, hamnosys, joint, ngt, performed};
-use signloom::avatar::{Avatar, default_avatar};
+use signloom::avatar::{Avatar, WorldPose, default_avatar};
 use signloom::synth::Animation;
 
 /// An elbow this far over its shoulder (m) with the wrist below it is "raised": 10 cm.
@@ -22,18 +22,26 @@ fn raised_frames(avatar: &Avatar, animation: &Animation) -> usize {
         ("l_shoulder", "l_elbow", "l_radiocarpal"),
     ]
     .map(|(s, e, w)| (joint(avatar, s), joint(avatar, e), joint(avatar, w)));
+    arm_frames(avatar, animation, |world| {
+        arms.iter()
+            .filter(|(s, e, w)| {
+                let [s, e, w] = [s, e, w].map(|j| world.point(*j, Vec3::ZERO));
+                e.y - s.y > RAISED && w.y < e.y
+            })
+            .count()
+    })
+}
+
+/// The sum over the frames of `animation` of `arms_in(frame's world pose)`.
+fn arm_frames(
+    avatar: &Avatar,
+    animation: &Animation,
+    arms_in: impl Fn(&WorldPose) -> usize,
+) -> usize {
     animation
         .frames()
         .iter()
-        .map(|pose| {
-            let world = avatar.skeleton.forward_kinematics(pose);
-            arms.iter()
-                .filter(|(s, e, w)| {
-                    let [s, e, w] = [s, e, w].map(|j| world.point(*j, Vec3::ZERO));
-                    e.y - s.y > RAISED && w.y < e.y
-                })
-                .count()
-        })
+        .map(|pose| arms_in(&avatar.skeleton.forward_kinematics(pose)))
         .sum()
 }
 
@@ -139,19 +147,14 @@ fn tucked_frames(avatar: &Avatar, animation: &Animation) -> usize {
         ("r_elbow", "r_radiocarpal", -left),
     ]
     .map(|(e, w, out)| (joint(avatar, e), joint(avatar, w), out));
-    animation
-        .frames()
-        .iter()
-        .map(|pose| {
-            let world = avatar.skeleton.forward_kinematics(pose);
-            arms.iter()
-                .filter(|(e, w, out)| {
-                    let (e, w) = (world.point(*e, Vec3::ZERO), world.point(*w, Vec3::ZERO));
-                    (e - midline).dot(*out) < 0.05 && (w - e).dot(*out) > 0.05
-                })
-                .count()
-        })
-        .sum()
+    arm_frames(avatar, animation, |world| {
+        arms.iter()
+            .filter(|(e, w, out)| {
+                let (e, w) = (world.point(*e, Vec3::ZERO), world.point(*w, Vec3::ZERO));
+                (e - midline).dot(*out) < 0.05 && (w - e).dot(*out) > 0.05
+            })
+            .count()
+    })
 }
 
 /// A hand at its own shoulder or cheek with a hard orientation: chosen for the wrist alone,
