@@ -17,7 +17,7 @@ pub mod wrist;
 
 pub use girdle::{ClavicleHelp, clavicle_help};
 pub use limits::ShoulderAngles;
-pub use solve::{ArmEnvironment, ArmPose, ArmRequest, ArmRig, solve_arm};
+pub use solve::{ArmEnvironment, ArmPose, ArmRequest, ArmRig, WristReach, solve_arm, solve_reach};
 pub use swivel::{SwivelChoice, choose_swivel, preferred_swivel};
 pub use two_bone::{
     ArmLengths, BodyAxes, ElbowCircle, RestArm, TwoBoneSolution, solve_on_circle, solve_two_bone,

@@ -112,41 +112,82 @@ impl ArmPose {
     }
 }
 
-/// Solve one arm for one request.
-pub fn solve_arm(rig: &ArmRig, environment: &ArmEnvironment, request: &ArmRequest) -> ArmPose {
-    let (clavicle_rotation, shoulder) = if request.use_clavicle {
-        let help = clavicle_help(
-            rig.sternoclavicular,
-            rig.shoulder,
-            request.wrist,
-            rig.midline,
-            rig.lengths,
-            rig.side,
-            &rig.body,
-        );
-        (help.rotation, help.shoulder)
-    } else {
-        (Quat::IDENTITY, rig.shoulder)
-    };
-    let circle = ElbowCircle::new(
-        shoulder,
-        rig.lengths,
-        &rig.rest,
-        request.wrist,
-        rig.side,
-        &rig.body,
-    );
-    let arm_length = rig.lengths.upper_arm + rig.lengths.forearm;
-    let preferred = request.swivel.unwrap_or_else(|| {
-        preferred_swivel(
+/// What a solve takes from the wrist target alone: the clavicle's help and the elbow's
+/// circle. Solving one wrist at several swivel angles (the wrist-friendly swivel search
+/// samples 29) shares them.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct WristReach {
+    clavicle_rotation: Quat,
+    shoulder: Vec3,
+    circle: ElbowCircle,
+}
+
+impl WristReach {
+    /// The reach of `rig` toward a wrist at `wrist`, the clavicle helping or not.
+    pub fn new(rig: &ArmRig, wrist: Vec3, use_clavicle: bool) -> WristReach {
+        let (clavicle_rotation, shoulder) = if use_clavicle {
+            let help = clavicle_help(
+                rig.sternoclavicular,
+                rig.shoulder,
+                wrist,
+                rig.midline,
+                rig.lengths,
+                rig.side,
+                &rig.body,
+            );
+            (help.rotation, help.shoulder)
+        } else {
+            (Quat::IDENTITY, rig.shoulder)
+        };
+        let circle = ElbowCircle::new(shoulder, rig.lengths, &rig.rest, wrist, rig.side, &rig.body);
+        WristReach {
+            clavicle_rotation,
             shoulder,
-            circle.wrist,
+            circle,
+        }
+    }
+
+    /// The seed's swivel angle for this reach (before constraints).
+    pub fn rules_swivel(&self, rig: &ArmRig) -> f32 {
+        preferred_swivel(
+            self.shoulder,
+            self.circle.wrist,
             rig.midline,
-            arm_length,
+            rig.lengths.upper_arm + rig.lengths.forearm,
             rig.side,
             &rig.body,
         )
-    });
+    }
+}
+
+/// Solve one arm for one request.
+pub fn solve_arm(rig: &ArmRig, environment: &ArmEnvironment, request: &ArmRequest) -> ArmPose {
+    let reach = WristReach::new(rig, request.wrist, request.use_clavicle);
+    solve_reach(
+        rig,
+        environment,
+        &reach,
+        request.hand_rotation,
+        request.swivel,
+    )
+}
+
+/// Solve one arm along `reach`, the hand turned toward `hand_rotation` if given, the elbow at
+/// `swivel` if given, else at the seed's angle (both then kept clear of the body by the
+/// swivel search).
+pub fn solve_reach(
+    rig: &ArmRig,
+    environment: &ArmEnvironment,
+    reach: &WristReach,
+    hand_rotation: Option<Quat>,
+    swivel: Option<f32>,
+) -> ArmPose {
+    let WristReach {
+        clavicle_rotation,
+        shoulder,
+        circle,
+    } = *reach;
+    let preferred = swivel.unwrap_or_else(|| reach.rules_swivel(rig));
     let constraints = SwivelConstraints {
         torso: environment.torso,
         head: environment.head,
@@ -165,7 +206,7 @@ pub fn solve_arm(rig: &ArmRig, environment: &ArmEnvironment, request: &ArmReques
         &constraints,
     );
     let arm = choice.arm;
-    let wanted = request.hand_rotation.unwrap_or(arm.forearm_rotation);
+    let wanted = hand_rotation.unwrap_or(arm.forearm_rotation);
     let split = split_hand_rotation(arm.forearm_rotation, wanted, &rig.hand_rest);
     ArmPose {
         clavicle_rotation,
@@ -181,7 +222,7 @@ pub fn solve_arm(rig: &ArmRig, environment: &ArmEnvironment, request: &ArmReques
         wrist_deviation: split.deviation,
         swivel: choice.swivel,
         shortfall: arm.shortfall,
-        orientation_error: if request.hand_rotation.is_some() {
+        orientation_error: if hand_rotation.is_some() {
             split.error
         } else {
             0.0

@@ -25,8 +25,7 @@ use glam::{Quat, Vec3};
 use super::point_reach::reach_point;
 use crate::synth::arm::solve::ORIENTATION_TOLERANCE;
 use crate::synth::arm::{
-    ArmEnvironment, ArmPose, ArmRequest, ArmRig, ElbowCircle, clavicle_help, preferred_swivel,
-    solve_arm, split_hand_rotation,
+    ArmEnvironment, ArmPose, ArmRig, WristReach, solve_reach, split_hand_rotation,
 };
 
 /// Rounds of "hold the reached wrist angles, place the point exactly, re-aim from the new
@@ -113,40 +112,6 @@ fn elbow_cost(rig: &ArmRig, arm: &ArmPose) -> f32 {
         + ELBOW_TUCKED_COST * wrist_further_out.min(TUCKED_BAND - outward).max(0.0)
 }
 
-/// The seed's swivel angle for a wrist at `wrist`, plus `offset`; `None` (the rules alone)
-/// when the offset is zero.
-fn swivel_for(rig: &ArmRig, wrist: Vec3, offset: f32) -> Option<f32> {
-    (offset != 0.0).then(|| preferred(rig, wrist) + offset)
-}
-
-fn preferred(rig: &ArmRig, wrist: Vec3) -> f32 {
-    let help = clavicle_help(
-        rig.sternoclavicular,
-        rig.shoulder,
-        wrist,
-        rig.midline,
-        rig.lengths,
-        rig.side,
-        &rig.body,
-    );
-    let circle = ElbowCircle::new(
-        help.shoulder,
-        rig.lengths,
-        &rig.rest,
-        wrist,
-        rig.side,
-        &rig.body,
-    );
-    preferred_swivel(
-        help.shoulder,
-        circle.wrist,
-        rig.midline,
-        rig.lengths.upper_arm + rig.lengths.forearm,
-        rig.side,
-        &rig.body,
-    )
-}
-
 /// How far (radians) to swivel the elbow from the seed's angle so that the wrist can turn
 /// the hand as wanted at this target; 0 when it can already.
 pub fn wrist_friendly_offset(
@@ -156,28 +121,15 @@ pub fn wrist_friendly_offset(
     target: Vec3,
     hand_rotation: Quat,
 ) -> f32 {
-    let wrist = target - hand_rotation * hand_point;
-    let request = ArmRequest {
-        wrist,
-        hand_rotation: Some(hand_rotation),
-        swivel: None,
-        use_clavicle: true,
-    };
-    let natural = solve_arm(rig, environment, &request);
+    // One wrist at many swivel angles: its clavicle help and elbow circle are shared.
+    let reach = WristReach::new(rig, target - hand_rotation * hand_point, true);
+    let wanted = Some(hand_rotation);
+    let natural = solve_reach(rig, environment, &reach, wanted, None);
     if natural.orientation_error <= ORIENTATION_TOLERANCE {
         return 0.0;
     }
-    let rules = preferred(rig, wrist);
-    let solve = |offset: f32| {
-        solve_arm(
-            rig,
-            environment,
-            &ArmRequest {
-                swivel: Some(rules + offset),
-                ..request
-            },
-        )
-    };
+    let rules = reach.rules_swivel(rig);
+    let solve = |offset: f32| solve_reach(rig, environment, &reach, wanted, Some(rules + offset));
     // The swivel's cost: the orientation missed, plus a little for every degree the elbow
     // moves from the rules' angle, plus an elbow raised or near the midline, plus a
     // prohibitive cost for a collision the rules' elbow did not have.
@@ -286,17 +238,10 @@ pub fn place_hand_point_from(
         }
     }
     let first_guess = warm.map_or(hand_rotation, |arm| arm.hand_rotation);
-    let wrist = target - first_guess * hand_point;
-    let first = solve_arm(
-        rig,
-        environment,
-        &ArmRequest {
-            wrist,
-            hand_rotation: Some(hand_rotation),
-            swivel: swivel_for(rig, wrist, swivel_offset),
-            use_clavicle: true,
-        },
-    );
+    // The rules' angle plus the offset; the rules alone when the offset is zero.
+    let reach = WristReach::new(rig, target - first_guess * hand_point, true);
+    let swivel = (swivel_offset != 0.0).then(|| reach.rules_swivel(rig) + swivel_offset);
+    let first = solve_reach(rig, environment, &reach, Some(hand_rotation), swivel);
     if miss(&first) < PLACEMENT_TOLERANCE {
         return first;
     }
