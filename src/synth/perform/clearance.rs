@@ -165,10 +165,11 @@ pub struct HandClearance {
 
 impl HandClearance {
     /// The clearances of a hand with joints `chain` along `timeline`, whose target moments
-    /// are at `times`, kept out of `zones`. The wrist is allowed at a target moment as deep as it is planned there or, where the wrist
-    /// cannot turn the hand as planned, as deep as `solve` (the cold point placement) puts it
-    /// (a fingertip on the chest with the hand turned past the wrist's limits): the hand is
-    /// placed on its target whatever the pushes between targets do.
+    /// are at `times`, kept out of `zones`. The wrist is allowed at a target moment as deep as
+    /// it is planned there or, where the wrist cannot turn the hand as planned, as deep as
+    /// `solve` (the cold point placement) puts it (a fingertip on the chest with the hand
+    /// turned past the wrist's limits): the hand is placed on its target whatever the pushes
+    /// between targets do.
     pub fn new(
         zones: Zones,
         chain: &HandChain,
@@ -218,6 +219,7 @@ impl HandClearance {
     ) -> (PointRequest, ArmPose) {
         let mut request = planned;
         request.target += self.wrist.push(t, wrist);
+        // The neck's push sees the wrist where the torso's left it.
         request.target += self.neck.push(t, wrist + (request.target - planned.target));
         request.target += self.part.push(t, request.target);
         let arm = solve(&request);
