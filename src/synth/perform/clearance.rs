@@ -26,6 +26,8 @@
 //! capsule, grown alike, with the same target allowances, pushed round it along its normal
 //! at the wrist.
 
+use std::cell::OnceCell;
+
 use glam::Vec3;
 
 use super::detour::KeepOut;
@@ -52,6 +54,18 @@ struct Moment {
     out: Vec3,
 }
 
+/// A hand's target moment as its clearances measure it.
+struct TargetMoment {
+    time: f32,
+    /// The hand's planned reference there.
+    reference: HandRef,
+    /// The notated hand part relative to the wrist (hand rest frame) and where it is.
+    hand_point: Vec3,
+    part: Vec3,
+    /// The wrist the cold point solve gives there, solved when a zone first needs it.
+    solved_wrist: OnceCell<Vec3>,
+}
+
 /// One hand's keep-out zone and its target moments.
 #[derive(Clone, Debug, PartialEq)]
 pub struct Clearance {
@@ -65,30 +79,22 @@ pub struct Clearance {
 }
 
 impl Clearance {
-    /// The clearance of a hand with `keep_out` (none: nothing is checked) and joints `chain`
-    /// along `timeline`, whose target moments are at `times`; `depth_at(zone, reference,
-    /// part)` is how deep in the zone the hand is at a target moment (its reference there, the
-    /// hand part's place), which that moment allows.
-    pub fn new(
+    /// The clearance of a hand with `keep_out` (none: nothing is checked) at its target
+    /// moments `targets`; `depth_at(zone, target)` is how deep in the zone the hand is at a
+    /// target moment, which that moment allows.
+    fn new(
         keep_out: Option<KeepOut>,
-        chain: &HandChain,
-        timeline: &HandTimeline,
-        times: &[f32],
-        depth_at: impl Fn(&KeepOut, &HandRef, Vec3) -> f32,
+        targets: &[TargetMoment],
+        depth_at: impl Fn(&KeepOut, &TargetMoment) -> f32,
     ) -> Clearance {
         let mut moments: Vec<Moment> = keep_out
             .map(|zone| {
-                times
+                targets
                     .iter()
-                    .map(|&time| {
-                        let reference = timeline.eval(time);
-                        let part = reference.wrist
-                            + reference.rotation * chain.pinned(&reference.part, &reference.shape);
-                        Moment {
-                            time,
-                            depth: depth_at(&zone, &reference, part),
-                            out: zone.outward(part),
-                        }
+                    .map(|target| Moment {
+                        time: target.time,
+                        depth: depth_at(&zone, target),
+                        out: zone.outward(target.part),
                     })
                     .collect()
             })
@@ -177,34 +183,50 @@ impl HandClearance {
         times: &[f32],
         solve: impl Fn(&PointRequest) -> ArmPose,
     ) -> HandClearance {
-        // How deep the solve puts the wrist for a part at `part`; not solved where no wrist
-        // can be inside: any wrist lies the hand point's distance from the part.
-        let solved_depth = |zone: &KeepOut, reference: &HandRef, part: Vec3| {
-            let hand_point = chain.pinned(&reference.part, &reference.shape);
-            if zone.gap(part) > hand_point.length() {
+        // Each target moment's reference and part, read once for the three zones.
+        let targets: Vec<TargetMoment> = times
+            .iter()
+            .map(|&time| {
+                let reference = timeline.eval(time);
+                let hand_point = chain.pinned(&reference.part, &reference.shape);
+                TargetMoment {
+                    time,
+                    part: reference.wrist + reference.rotation * hand_point,
+                    hand_point,
+                    reference,
+                    solved_wrist: OnceCell::new(),
+                }
+            })
+            .collect();
+        // How deep the solve puts the wrist there; not solved where no wrist can be inside
+        // (any wrist lies the hand point's distance from the part), and solved once for the
+        // torso's and the neck's zones.
+        let solved_depth = |zone: &KeepOut, target: &TargetMoment| {
+            if zone.gap(target.part) > target.hand_point.length() {
                 return 0.0;
             }
-            let solved = solve(&PointRequest {
-                hand_point,
-                target: part,
-                hand_rotation: reference.rotation,
-                swivel_offset: reference.swivel_offset,
+            let wrist = target.solved_wrist.get_or_init(|| {
+                solve(&PointRequest {
+                    hand_point: target.hand_point,
+                    target: target.part,
+                    hand_rotation: target.reference.rotation,
+                    swivel_offset: target.reference.swivel_offset,
+                })
+                .wrist
             });
-            zone.depth(solved.wrist)
+            zone.depth(*wrist)
         };
-        let wrist_depth = |zone: &KeepOut, reference: &HandRef, part: Vec3| {
-            zone.depth(reference.wrist)
-                .max(solved_depth(zone, reference, part))
+        let wrist_depth = |zone: &KeepOut, target: &TargetMoment| {
+            zone.depth(target.reference.wrist)
+                .max(solved_depth(zone, target))
         };
         HandClearance {
-            wrist: Clearance::new(zones.wrist, chain, timeline, times, wrist_depth),
+            wrist: Clearance::new(zones.wrist, &targets, wrist_depth),
             neck: Clearance {
                 radial: true,
-                ..Clearance::new(zones.neck, chain, timeline, times, wrist_depth)
+                ..Clearance::new(zones.neck, &targets, wrist_depth)
             },
-            part: Clearance::new(zones.part, chain, timeline, times, |zone, _, part| {
-                zone.depth(part)
-            }),
+            part: Clearance::new(zones.part, &targets, |zone, target| zone.depth(target.part)),
         }
     }
 
