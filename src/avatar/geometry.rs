@@ -75,6 +75,59 @@ impl Shape {
     }
 }
 
+/// Ternary-search steps of [`Shape::capsule_penetration`] along the capsule's axis: (2/3)⁴⁰
+/// of it, below a micrometre on a hand.
+const AXIS_SEARCH_STEPS: usize = 40;
+
+impl Shape {
+    /// A sphere around the solid (centre, radius): what is farther than its radius from the
+    /// centre is outside.
+    fn bounding_sphere(&self) -> (Vec3, f32) {
+        match *self {
+            Shape::Capsule {
+                a,
+                b,
+                radius_a,
+                radius_b,
+            } => (a.lerp(b, 0.5), a.distance(b) / 2.0 + radius_a.max(radius_b)),
+            Shape::Ellipsoid { centre, radii } => (centre, radii.max_element()),
+            Shape::Box {
+                centre,
+                half_extents,
+            } => (centre, half_extents.length()),
+        }
+    }
+
+    /// How deep the capsule of axis `a`–`b` (same frame) and `radius` reaches into the solid
+    /// (m; 0 when apart or touching): its radius less the least signed distance along the
+    /// axis. The signed distance of a convex solid is convex along a line, so a ternary
+    /// search finds that least value; a capsule clear of the solid's bounding sphere is
+    /// answered without one. Near an ellipsoid's skin the depth is as close as
+    /// [`Shape::signed_distance`]; deep inside an elongated one it is overstated (its
+    /// approximation gives the longest semi-axis at the centre).
+    pub fn capsule_penetration(&self, a: Vec3, b: Vec3, radius: f32) -> f32 {
+        let (centre, bound) = self.bounding_sphere();
+        let axis = b - a;
+        let s = ((centre - a).dot(axis) / axis.length_squared().max(f32::EPSILON)).clamp(0.0, 1.0);
+        if (a + axis * s).distance(centre) - bound >= radius {
+            return 0.0;
+        }
+        let at = |s: f32| self.signed_distance(a + axis * s);
+        let (mut low, mut high) = (0.0f32, 1.0f32);
+        for _ in 0..AXIS_SEARCH_STEPS {
+            let m1 = low + (high - low) / 3.0;
+            let m2 = high - (high - low) / 3.0;
+            if at(m1) <= at(m2) {
+                high = m2;
+            } else {
+                low = m1;
+            }
+        }
+        let least = at(0.5 * (low + high)).min(at(0.0)).min(at(1.0));
+        (radius - least).max(0.0)
+    }
+}
+
 /// A named primitive attached to a joint.
 #[derive(Clone, Debug, PartialEq)]
 pub struct BodyPart {
@@ -488,5 +541,39 @@ pub fn digit_chain(digit: u8) -> &'static [&'static str] {
             "carpal_proximal_interphalangeal",
             "carpal_distal_interphalangeal",
         ]
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn a_capsule_reaches_into_a_solid_by_its_radius_less_its_axis_distance() {
+        // An ellipsoid flattened to 50 mm in y; a capsule across its top, axis 60 mm up.
+        let ellipsoid = Shape::Ellipsoid {
+            centre: Vec3::ZERO,
+            radii: Vec3::new(0.1, 0.05, 0.1),
+        };
+        let across = |y: f32| (Vec3::new(-0.2, y, 0.0), Vec3::new(0.2, y, 0.0));
+        let (a, b) = across(0.06);
+        assert!((ellipsoid.capsule_penetration(a, b, 0.02) - 0.01).abs() < 1e-5);
+        assert_eq!(ellipsoid.capsule_penetration(a, b, 0.009), 0.0);
+        // Its deepest point need not be an end: a capsule 20 mm under the top.
+        let (a, b) = across(0.03);
+        let through = ellipsoid.capsule_penetration(a, b, 0.01);
+        assert!((through - 0.03).abs() < 1e-4, "{through}");
+        // Far away (clear of the bounding sphere) and touching: nothing.
+        let (a, b) = across(0.5);
+        assert_eq!(ellipsoid.capsule_penetration(a, b, 0.1), 0.0);
+        // A capsule solid: exact, as the segment distance gives it.
+        let neck = Shape::Capsule {
+            a: Vec3::ZERO,
+            b: Vec3::Y * 0.1,
+            radius_a: 0.05,
+            radius_b: 0.05,
+        };
+        let (a, b) = (Vec3::new(0.06, -0.1, 0.0), Vec3::new(0.06, 0.2, 0.0));
+        assert!((neck.capsule_penetration(a, b, 0.015) - 0.005).abs() < 1e-5);
     }
 }

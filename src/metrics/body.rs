@@ -1,12 +1,17 @@
 //! The body as the collision checks see it, in any pose: capsules for each upper arm,
-//! forearm and hand, and the torso and head proxies the arm IK keeps clear of
-//! (`synth::rig::arm_environment`), carried by their joints so they follow the spine and
-//! neck. One [`BodyProxies`] is built per avatar; [`BodyProxies::pose`] places it for a frame.
+//! forearm and hand, the torso proxy the arm IK keeps clear of
+//! (`synth::rig::arm_environment`), and the head as the renderer draws it (cranium, jaw,
+//! nose and neck), all carried by their joints so they follow the spine and neck. One
+//! [`BodyProxies`] is built per avatar; [`BodyProxies::pose`] places it for a frame.
+//!
+//! The head is its own solids, not the IK's capsule through the jaw and cranium: that
+//! capsule stands 16 mm proud of the jaw and chin and lies 21 mm inside the forehead, so a
+//! hand under the chin read as deep in the head and one at the forehead as clear of it.
 
-use glam::Vec3;
+use glam::{Quat, Vec3};
 
 use super::capsule::{Capsule, TaperedCapsule};
-use crate::avatar::{Avatar, JointId, Side, WorldPose};
+use crate::avatar::{Avatar, JointId, Shape, Side, WorldPose};
 use crate::synth::rig::{RigError, arm_environment, arm_rig, joint};
 
 /// A point fixed in a joint's frame.
@@ -44,6 +49,45 @@ impl CarriedCapsule {
     }
 }
 
+/// The avatar's parts that make up the head proxy: the skull's solids and the neck.
+const HEAD_PARTS: [&str; 4] = ["cranium", "jaw", "nose", "neck"];
+
+/// One of the avatar's own solids, in its joint's rest-aligned frame.
+#[derive(Clone, Copy, Debug, PartialEq)]
+struct CarriedSolid {
+    joint: JointId,
+    shape: Shape,
+}
+
+impl CarriedSolid {
+    fn world(&self, pose: &WorldPose) -> PosedSolid {
+        PosedSolid {
+            shape: self.shape,
+            to_local: pose.orientations[self.joint.0].inverse(),
+            origin: pose.positions[self.joint.0],
+        }
+    }
+}
+
+/// A solid where a frame's pose puts it.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct PosedSolid {
+    shape: Shape,
+    /// World → the joint's frame: the rotation …
+    to_local: Quat,
+    /// … about the joint's world centre.
+    origin: Vec3,
+}
+
+impl PosedSolid {
+    /// How deep `capsule` reaches into the solid (m; 0 when apart or touching).
+    pub fn penetration(&self, capsule: &Capsule) -> f32 {
+        let local = |p: Vec3| self.to_local * (p - self.origin);
+        self.shape
+            .capsule_penetration(local(capsule.a), local(capsule.b), capsule.radius)
+    }
+}
+
 /// One arm's capsules.
 #[derive(Clone, Copy, Debug, PartialEq)]
 struct ArmProxies {
@@ -59,7 +103,7 @@ struct ArmProxies {
 #[derive(Clone, Debug, PartialEq)]
 pub struct BodyProxies {
     torso: Option<CarriedCapsule>,
-    head: Option<CarriedCapsule>,
+    head: [Option<CarriedSolid>; HEAD_PARTS.len()],
     left: ArmProxies,
     right: ArmProxies,
 }
@@ -69,8 +113,8 @@ pub struct BodyProxies {
 pub struct PosedBody {
     /// Torso proxy, when the avatar's body has chest and abdomen.
     pub torso: Option<Capsule>,
-    /// Head proxy, when the avatar's body has jaw and cranium.
-    pub head: Option<Capsule>,
+    /// The head's solids (cranium, jaw, nose, neck), those the avatar's body has.
+    pub head: [Option<PosedSolid>; HEAD_PARTS.len()],
     /// Left arm.
     pub left: PosedArm,
     /// Right arm.
@@ -99,11 +143,20 @@ impl PosedBody {
             Side::Right => &self.right,
         }
     }
+
+    /// How deep `capsule` reaches into the head (m): into its deepest solid.
+    pub fn head_penetration(&self, capsule: &Capsule) -> f32 {
+        self.head
+            .iter()
+            .flatten()
+            .map(|solid| solid.penetration(capsule))
+            .fold(0.0, f32::max)
+    }
 }
 
 impl BodyProxies {
     /// The proxies of `avatar`: arm radii from the rig (the body's own capsules), the torso
-    /// and head capsules of the IK environment, the hand from the palm box.
+    /// capsule of the IK environment, the head's own solids, the hand from the palm box.
     pub fn new(avatar: &Avatar) -> Result<BodyProxies, RigError> {
         let environment = arm_environment(avatar);
         let carried = |capsule: Capsule, low: &str, high: &str| -> Result<_, RigError> {
@@ -114,15 +167,17 @@ impl BodyProxies {
             })
         };
         // The torso proxy runs from the abdomen's centre (carried by vl1) to the chest's
-        // (vt6), the head's from the jaw to the cranium (both on the skull base).
+        // (vt6).
         let torso = environment
             .torso
             .map(|c| carried(c, "vl1", "vt6"))
             .transpose()?;
-        let head = environment
-            .head
-            .map(|c| carried(c, "skullbase", "skullbase"))
-            .transpose()?;
+        let head = HEAD_PARTS.map(|name| {
+            avatar.geometry.part(name).map(|part| CarriedSolid {
+                joint: part.joint,
+                shape: part.shape,
+            })
+        });
         Ok(BodyProxies {
             torso,
             head,
@@ -148,7 +203,7 @@ impl BodyProxies {
         };
         PosedBody {
             torso: self.torso.map(|c| c.world(pose)),
-            head: self.head.map(|c| c.world(pose)),
+            head: self.head.map(|solid| solid.map(|s| s.world(pose))),
             left: arm(&self.left),
             right: arm(&self.right),
         }
@@ -238,5 +293,64 @@ mod tests {
         let bent = proxies.pose(&avatar.skeleton.forward_kinematics(&bowed));
         let chest_end = bent.torso.unwrap().b;
         assert!(chest_end.z > torso.b.z + 0.05, "{chest_end} vs {}", torso.b);
+    }
+
+    /// The point `out` metres beyond the rest surface of ellipsoid `name`, along the normal
+    /// where the direction `toward` from its centre meets the surface.
+    fn beside(avatar: &Avatar, name: &str, toward: Vec3, out: f32) -> Vec3 {
+        let part = avatar.geometry.part(name).unwrap();
+        let Shape::Ellipsoid { centre, radii } = avatar.geometry.rest_shape(part) else {
+            panic!("{name} is an ellipsoid");
+        };
+        let on = centre + toward / (toward / radii).length();
+        let normal = ((on - centre) / (radii * radii)).normalize();
+        on + normal * out
+    }
+
+    #[test]
+    fn the_head_is_measured_by_its_own_solids() {
+        let avatar = default_avatar();
+        let proxies = BodyProxies::new(&avatar).unwrap();
+        let rest = avatar
+            .skeleton
+            .forward_kinematics(&Pose::rest(&avatar.skeleton));
+        let body = proxies.pose(&rest);
+        let ik_head = arm_environment(&avatar).head.unwrap();
+        // A palm-thick capsule lying across, centred at `centre`.
+        let hand =
+            |centre: Vec3| Capsule::new(centre - Vec3::X * 0.03, centre + Vec3::X * 0.03, 0.015);
+        // 5 mm in front of the chin, below the nose: clear of the head, where the IK's
+        // jaw–cranium capsule (16 mm proud of the jaw) would have it 10 mm deep.
+        let chin = hand(beside(&avatar, "jaw", Vec3::new(0.0, -1.0, 1.0), 0.020));
+        assert_eq!(body.head_penetration(&chin), 0.0);
+        assert!(
+            chin.penetration(&ik_head) > 0.008,
+            "{}",
+            chin.penetration(&ik_head)
+        );
+        // 10 mm into the forehead: as deep in the head, where the capsule (21 mm inside
+        // the forehead) had it clear.
+        let forehead = hand(beside(&avatar, "cranium", Vec3::new(0.0, 0.3, 1.0), 0.005));
+        let depth = body.head_penetration(&forehead);
+        assert!((depth - 0.010).abs() < 1e-3, "{depth}");
+        assert_eq!(forehead.penetration(&ik_head), 0.0);
+        // The neck is part of it: a hand at the throat's skin centre is in.
+        let neck = avatar.geometry.part("neck").unwrap();
+        let Shape::Capsule { a, b, .. } = avatar.geometry.rest_shape(neck) else {
+            panic!("the neck is a capsule");
+        };
+        assert!(body.head_penetration(&hand(a.lerp(b, 0.5))) > 0.05);
+        // Turning the head carries its solids: a hand turned with it about the skull base
+        // is as deep as before.
+        let skullbase = avatar.skeleton.joint("skullbase").unwrap();
+        let turn = Quat::from_rotation_y(std::f32::consts::FRAC_PI_2);
+        let mut turned = Pose::rest(&avatar.skeleton);
+        turned.set_rotation(skullbase, turn);
+        let body = proxies.pose(&avatar.skeleton.forward_kinematics(&turned));
+        let pivot = rest.positions[skullbase.0];
+        let about = |p: Vec3| pivot + turn * (p - pivot);
+        let turned_hand = Capsule::new(about(forehead.a), about(forehead.b), forehead.radius);
+        let depth = body.head_penetration(&turned_hand);
+        assert!((depth - 0.010).abs() < 1e-3, "{depth}");
     }
 }

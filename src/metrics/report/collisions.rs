@@ -13,7 +13,7 @@ pub enum BodyPair {
     ForearmTorso(Side),
     /// A hand and the torso.
     HandTorso(Side),
-    /// A hand and the head.
+    /// A hand and the head (its skull's solids and the neck).
     HandHead(Side),
     /// The two hands.
     HandHand,
@@ -45,7 +45,7 @@ impl BodyPair {
                 .torso
                 .map_or(0.0, |torso| body.arm(side).forearm.penetration(&torso)),
             BodyPair::HandTorso(side) => against(&body.arm(side).hand, body.torso),
-            BodyPair::HandHead(side) => against(&body.arm(side).hand, body.head),
+            BodyPair::HandHead(side) => body.head_penetration(&body.arm(side).hand),
             BodyPair::HandHand => body.left.hand.penetration(&body.right.hand),
         }
     }
