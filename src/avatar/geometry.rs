@@ -98,21 +98,11 @@ impl Shape {
         }
     }
 
-    /// How deep the capsule of axis `a`–`b` (same frame) and `radius` reaches into the solid
-    /// (m; 0 when apart or touching): its radius less the least signed distance along the
-    /// axis. The signed distance of a convex solid is convex along a line, so a ternary
-    /// search finds that least value; a capsule clear of the solid's bounding sphere is
-    /// answered without one. Near an ellipsoid's skin the depth is as close as
-    /// [`Shape::signed_distance`]; deep inside an elongated one it is overstated (its
-    /// approximation gives the longest semi-axis at the centre).
-    pub fn capsule_penetration(&self, a: Vec3, b: Vec3, radius: f32) -> f32 {
-        let (centre, bound) = self.bounding_sphere();
-        let axis = b - a;
-        let s = ((centre - a).dot(axis) / axis.length_squared().max(f32::EPSILON)).clamp(0.0, 1.0);
-        if (a + axis * s).distance(centre) - bound >= radius {
-            return 0.0;
-        }
-        let at = |s: f32| self.signed_distance(a + axis * s);
+    /// Where along the segment `a`–`b` (same frame) the solid is nearest or deepest: the
+    /// parameter `s` in `[0, 1]` and the signed distance there. The signed distance of a
+    /// convex solid is convex along a line, so a ternary search finds it.
+    pub fn deepest_on_segment(&self, a: Vec3, b: Vec3) -> (f32, f32) {
+        let at = |s: f32| self.signed_distance(a.lerp(b, s));
         let (mut low, mut high) = (0.0f32, 1.0f32);
         for _ in 0..AXIS_SEARCH_STEPS {
             let m1 = low + (high - low) / 3.0;
@@ -123,8 +113,50 @@ impl Shape {
                 low = m1;
             }
         }
-        let least = at(0.5 * (low + high)).min(at(0.0)).min(at(1.0));
-        (radius - least).max(0.0)
+        [0.5 * (low + high), 0.0, 1.0]
+            .map(|s| (s, at(s)))
+            .into_iter()
+            .min_by(|x, y| x.1.total_cmp(&y.1))
+            .expect("three candidates")
+    }
+
+    /// How deep the capsule of axis `a`–`b` (same frame) and `radius` reaches into the solid
+    /// (m; 0 when apart or touching): its radius less the least signed distance along the
+    /// axis ([`Shape::deepest_on_segment`]); a capsule clear of the solid's bounding sphere
+    /// is answered without a search. Near an ellipsoid's skin the depth is as close as
+    /// [`Shape::signed_distance`]; deep inside an elongated one it is overstated (its
+    /// approximation gives the longest semi-axis at the centre).
+    pub fn capsule_penetration(&self, a: Vec3, b: Vec3, radius: f32) -> f32 {
+        if !self.may_reach(a, b, radius) {
+            return 0.0;
+        }
+        (radius - self.deepest_on_segment(a, b).1).max(0.0)
+    }
+
+    /// Whether the capsule of axis `a`–`b` and `radius` comes within the solid's bounding
+    /// sphere (false: it is certainly clear of the solid).
+    pub fn may_reach(&self, a: Vec3, b: Vec3, radius: f32) -> bool {
+        let (centre, bound) = self.bounding_sphere();
+        let axis = b - a;
+        let s = ((centre - a).dot(axis) / axis.length_squared().max(f32::EPSILON)).clamp(0.0, 1.0);
+        (a + axis * s).distance(centre) - bound < radius
+    }
+
+    /// The outward direction of the solid's distance at `point` (its surface normal there,
+    /// for a point on or near a capsule or an ellipsoid; from the centre, for a box); up when
+    /// it cannot be told (on a capsule's axis, at an ellipsoid's centre).
+    pub fn outward(&self, point: Vec3) -> Vec3 {
+        let away = match *self {
+            Shape::Capsule { a, b, .. } => {
+                let axis = b - a;
+                let t = ((point - a).dot(axis) / axis.length_squared().max(f32::EPSILON))
+                    .clamp(0.0, 1.0);
+                point - (a + axis * t)
+            }
+            Shape::Ellipsoid { centre, radii } => (point - centre) / (radii * radii),
+            Shape::Box { centre, .. } => point - centre,
+        };
+        away.normalize_or(Vec3::Y)
     }
 }
 

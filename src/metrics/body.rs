@@ -50,7 +50,7 @@ impl CarriedCapsule {
 }
 
 /// The avatar's parts that make up the head proxy: the skull's solids and the neck.
-const HEAD_PARTS: [&str; 4] = ["cranium", "jaw", "nose", "neck"];
+pub const HEAD_PARTS: [&str; 4] = ["cranium", "jaw", "nose", "neck"];
 
 /// One of the avatar's own solids, in its joint's rest-aligned frame.
 #[derive(Clone, Copy, Debug, PartialEq)]
@@ -210,18 +210,49 @@ impl BodyProxies {
     }
 }
 
+/// A hand's proxy in its own rest frame: the capsule from the wrist's centre to the
+/// knuckles' centre, as thick as the palm.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct HandAxis {
+    /// Wrist → the knuckles' centre at rest (m; world axes, which are the hand's rest frame).
+    pub knuckles: Vec3,
+    /// The capsule's radius: half the palm's thickness (m).
+    pub radius: f32,
+}
+
+impl HandAxis {
+    /// The hand on `side` of `avatar`.
+    pub fn of(avatar: &Avatar, side: Side) -> Result<HandAxis, RigError> {
+        let p = side.prefix();
+        let centre =
+            |name: String| joint(avatar, &name).map(|id| avatar.skeleton.get(id).rest_centre);
+        let mut knuckles = Vec3::ZERO;
+        for digit in 2..=5 {
+            knuckles += centre(format!("{p}metacarpophalangeal_{digit}"))? / 4.0;
+        }
+        let radius = match palm_half_thickness(avatar, side) {
+            Some(radius) => radius,
+            None => arm_rig(avatar, side)?.forearm_radius,
+        };
+        Ok(HandAxis {
+            knuckles: knuckles - centre(format!("{p}radiocarpal"))?,
+            radius,
+        })
+    }
+
+    /// The capsule of a hand whose wrist is at `wrist`, turned by `rotation` from rest.
+    pub fn capsule(&self, wrist: Vec3, rotation: Quat) -> Capsule {
+        Capsule::new(wrist, wrist + rotation * self.knuckles, self.radius)
+    }
+}
+
 fn arm_proxies(avatar: &Avatar, side: Side) -> Result<ArmProxies, RigError> {
     let rig = arm_rig(avatar, side)?;
     let p = side.prefix();
     let shoulder = joint(avatar, &format!("{p}shoulder"))?;
     let elbow = joint(avatar, &format!("{p}elbow"))?;
     let wrist = joint(avatar, &format!("{p}radiocarpal"))?;
-    let centre = |id: JointId| avatar.skeleton.get(id).rest_centre;
-    let mut knuckles = Vec3::ZERO;
-    for digit in 2..=5 {
-        knuckles += centre(joint(avatar, &format!("{p}metacarpophalangeal_{digit}"))?) / 4.0;
-    }
-    let hand_radius = palm_half_thickness(avatar, side).unwrap_or(rig.forearm_radius);
+    let hand = HandAxis::of(avatar, side)?;
     let forearm_wrist_radius = forearm_wrist_radius(avatar, side).unwrap_or(rig.forearm_radius);
     let on = |id: JointId| Anchor {
         joint: id,
@@ -241,8 +272,11 @@ fn arm_proxies(avatar: &Avatar, side: Side) -> Result<ArmProxies, RigError> {
         forearm_wrist_radius,
         hand: CarriedCapsule {
             a: on(wrist),
-            b: Anchor::at_rest(avatar, wrist, knuckles),
-            radius: hand_radius,
+            b: Anchor {
+                joint: wrist,
+                offset: hand.knuckles,
+            },
+            radius: hand.radius,
         },
     })
 }

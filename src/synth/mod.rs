@@ -12,6 +12,7 @@ pub mod animation;
 pub mod arm;
 pub mod controller;
 pub mod handshape;
+pub mod head_zone;
 pub mod orientation;
 pub mod perform;
 pub mod place;

@@ -24,7 +24,8 @@
 //! shoulder top at its depth, HERFST's hands down and across from beside the head, and the
 //! fingers went 70–84 mm into the chin. So the wrist also keeps out of the avatar's neck
 //! capsule, grown alike, with the same target allowances, pushed round it along its normal
-//! at the wrist.
+//! at the wrist. And the hand itself keeps out of the head's solids (`synth::head_zone`), with
+//! the same allowances, pushed along the head's normal at the hand.
 
 use std::cell::OnceCell;
 
@@ -35,6 +36,7 @@ use super::hand_point::HandChain;
 use super::reference::HandRef;
 use super::timeline::HandTimeline;
 use crate::synth::arm::ArmPose;
+use crate::synth::head_zone::{HandAt, HeadZone};
 use crate::synth::place::hand_point::PointRequest;
 
 /// After a hand's last target moment its depth is allowed this long (s), as the hand holds
@@ -48,10 +50,42 @@ const FADE: f32 = 0.3;
 #[derive(Clone, Copy, Debug, PartialEq)]
 struct Moment {
     time: f32,
-    /// How deep the wrist is in the zone there (m).
+    /// How deep the kept point or hand is in the zone there (m).
     depth: f32,
-    /// The zone's outward normal at the hand part's place.
-    out: Vec3,
+    /// The zone's outward normal at the hand part's place; `None` for a clearance that
+    /// pushes along the normal at the kept thing itself.
+    out: Option<Vec3>,
+}
+
+/// A zone as a clearance keeps something out of it.
+pub trait Zone {
+    /// What it keeps out: a point, a hand.
+    type Kept;
+    /// The zone's outward normal at `kept`.
+    fn outward(&self, kept: &Self::Kept) -> Vec3;
+    /// The move along `out` (a unit vector) that brings `kept` no deeper than `allowed`
+    /// (m); zero when it is not deeper.
+    fn push_out(&self, kept: &Self::Kept, out: Vec3, allowed: f32) -> Vec3;
+}
+
+impl Zone for KeepOut {
+    type Kept = Vec3;
+    fn outward(&self, point: &Vec3) -> Vec3 {
+        KeepOut::outward(self, *point)
+    }
+    fn push_out(&self, point: &Vec3, out: Vec3, allowed: f32) -> Vec3 {
+        KeepOut::push_out(self, *point, out, allowed)
+    }
+}
+
+impl Zone for HeadZone {
+    type Kept = HandAt;
+    fn outward(&self, hand: &HandAt) -> Vec3 {
+        HeadZone::outward(self, hand)
+    }
+    fn push_out(&self, hand: &HandAt, out: Vec3, allowed: f32) -> Vec3 {
+        HeadZone::push_out(self, hand, out, allowed)
+    }
 }
 
 /// A hand's target moment as its clearances measure it.
@@ -62,49 +96,67 @@ struct TargetMoment {
     /// The notated hand part relative to the wrist (hand rest frame) and where it is.
     hand_point: Vec3,
     part: Vec3,
-    /// The wrist the cold point solve gives there, solved when a zone first needs it.
-    solved_wrist: OnceCell<Vec3>,
+    /// The hand the cold point solve gives there, solved when a zone first needs it.
+    solved: OnceCell<HandAt>,
 }
 
 /// One hand's keep-out zone and its target moments.
 #[derive(Clone, Debug, PartialEq)]
-pub struct Clearance {
-    keep_out: Option<KeepOut>,
+pub struct Clearance<Z> {
+    keep_out: Option<Z>,
     /// In time order.
     moments: Vec<Moment>,
-    /// Pushed out along the zone's normal at the point itself, not at the target's place: a
-    /// hand passing the neck goes round in front of it (the torso's normal at the target
-    /// keeps a hand moving into the chest in front of it instead of sliding round its side).
-    radial: bool,
 }
 
-impl Clearance {
+impl Clearance<KeepOut> {
     /// The clearance of a hand with `keep_out` (none: nothing is checked) at its target
-    /// moments `targets`; `depth_at(zone, target)` is how deep in the zone the hand is at a
+    /// moments `targets`, pushing out along the zone's normal at the place of the target the
+    /// hand comes from: a hand moving into the chest stays in front of it instead of sliding
+    /// round its side. `depth_at(zone, target)` is how deep in the zone the hand is at a
     /// target moment, which that moment allows.
-    fn new(
+    fn along_targets(
         keep_out: Option<KeepOut>,
         targets: &[TargetMoment],
         depth_at: impl Fn(&KeepOut, &TargetMoment) -> f32,
-    ) -> Clearance {
+    ) -> Clearance<KeepOut> {
+        Clearance::new(keep_out, targets, depth_at, |zone, target| {
+            Some(KeepOut::outward(zone, target.part))
+        })
+    }
+}
+
+impl<Z: Zone> Clearance<Z> {
+    /// As [`Clearance::along_targets`], but pushing out along the zone's normal at the kept
+    /// thing itself: a hand passing the neck or the face goes round in front of it.
+    fn radial(
+        keep_out: Option<Z>,
+        targets: &[TargetMoment],
+        depth_at: impl Fn(&Z, &TargetMoment) -> f32,
+    ) -> Clearance<Z> {
+        Clearance::new(keep_out, targets, depth_at, |_, _| None)
+    }
+
+    fn new(
+        keep_out: Option<Z>,
+        targets: &[TargetMoment],
+        depth_at: impl Fn(&Z, &TargetMoment) -> f32,
+        out_at: impl Fn(&Z, &TargetMoment) -> Option<Vec3>,
+    ) -> Clearance<Z> {
         let mut moments: Vec<Moment> = keep_out
+            .as_ref()
             .map(|zone| {
                 targets
                     .iter()
                     .map(|target| Moment {
                         time: target.time,
-                        depth: depth_at(&zone, target),
-                        out: zone.outward(target.part),
+                        depth: depth_at(zone, target),
+                        out: out_at(zone, target),
                     })
                     .collect()
             })
             .unwrap_or_default();
         moments.sort_by(|a, b| a.time.total_cmp(&b.time));
-        Clearance {
-            keep_out,
-            moments,
-            radial: false,
-        }
+        Clearance { keep_out, moments }
     }
 
     /// How deep in the zone the kept point may be at `t` (m).
@@ -128,29 +180,34 @@ impl Clearance {
         from.depth + (to.depth - from.depth) * s
     }
 
-    /// The move that takes the kept point at `point` out of the zone to the depth allowed at
-    /// `t`, along the normal at the place of the target the hand comes from (zero when it is
-    /// not deeper; a hand without target moments goes out along the normal at `point`).
-    pub fn push(&self, t: f32, point: Vec3) -> Vec3 {
+    /// The move that takes `kept` out of the zone to the depth allowed at `t`, along the
+    /// normal at the place of the target the hand comes from or at `kept` itself (zero when
+    /// it is not deeper; a hand without target moments goes out along the normal at `kept`).
+    pub fn push(&self, t: f32, kept: &Z::Kept) -> Vec3 {
         let Some(zone) = &self.keep_out else {
             return Vec3::ZERO;
         };
         let from = self.moments.partition_point(|m| m.time <= t);
-        let out = match self.moments.get(from.saturating_sub(1)) {
-            Some(moment) if !self.radial => moment.out,
-            _ => zone.outward(point),
-        };
-        zone.push_out(point, out, self.allowed(t))
+        let out = self
+            .moments
+            .get(from.saturating_sub(1))
+            .and_then(|moment| moment.out)
+            .unwrap_or_else(|| zone.outward(kept));
+        zone.push_out(kept, out, self.allowed(t))
     }
 }
 
-/// A solved wrist this much deeper in its keep-out zone than allowed (m) moves the hand out
-/// and is solved again: 1 mm, below which the forearm's surface is still clear of the torso
-/// within the clearance.
-const SOLVED_WRIST_PUSH: f32 = 1e-3;
+/// A solved wrist or hand this much deeper in its keep-out zone than allowed (m) moves the
+/// hand out and is solved again: 1 mm, below which the forearm's surface is still clear of
+/// the torso within the clearance.
+pub const SOLVED_WRIST_PUSH: f32 = 1e-3;
+/// Rounds of that: where the wrist cannot turn the hand as planned, the solve turns it
+/// about the notated part and the palm lands elsewhere each time, so one round left NGT
+/// HERFST's palm 40 mm in the chin; a few more find the way out or give up.
+const SOLVED_PUSH_ROUNDS: usize = 3;
 
 /// The zones one hand keeps out of (none: that one is not checked).
-#[derive(Clone, Copy, Debug, PartialEq)]
+#[derive(Clone, Debug, PartialEq)]
 pub struct Zones {
     /// Around the torso, for the wrist (grown by the forearm's radius there).
     pub wrist: Option<KeepOut>,
@@ -158,15 +215,18 @@ pub struct Zones {
     pub part: Option<KeepOut>,
     /// Around the neck, for the wrist (grown alike).
     pub neck: Option<KeepOut>,
+    /// The head's solids, for the hand.
+    pub head: Option<HeadZone>,
 }
 
 /// One hand's clearances: the wrist out of the zones its end of the forearm needs around
-/// the torso and the neck, the notated hand part out of the torso.
+/// the torso and the neck, the notated hand part out of the torso, the hand out of the head.
 #[derive(Clone, Debug, PartialEq)]
 pub struct HandClearance {
-    wrist: Clearance,
-    part: Clearance,
-    neck: Clearance,
+    wrist: Clearance<KeepOut>,
+    part: Clearance<KeepOut>,
+    neck: Clearance<KeepOut>,
+    head: Clearance<HeadZone>,
 }
 
 impl HandClearance {
@@ -183,7 +243,7 @@ impl HandClearance {
         times: &[f32],
         solve: impl Fn(&PointRequest) -> ArmPose,
     ) -> HandClearance {
-        // Each target moment's reference and part, read once for the three zones.
+        // Each target moment's reference and part, read once for the four zones.
         let targets: Vec<TargetMoment> = times
             .iter()
             .map(|&time| {
@@ -194,39 +254,52 @@ impl HandClearance {
                     part: reference.wrist + reference.rotation * hand_point,
                     hand_point,
                     reference,
-                    solved_wrist: OnceCell::new(),
+                    solved: OnceCell::new(),
                 }
             })
             .collect();
-        // How deep the solve puts the wrist there; not solved where no wrist can be inside
-        // (any wrist lies the hand point's distance from the part), and solved once for the
-        // torso's and the neck's zones.
-        let solved_depth = |zone: &KeepOut, target: &TargetMoment| {
-            if zone.gap(target.part) > target.hand_point.length() {
-                return 0.0;
-            }
-            let wrist = target.solved_wrist.get_or_init(|| {
-                solve(&PointRequest {
+        // The hand the cold solve gives at a target, solved once for all the zones.
+        let solved = |target: &TargetMoment| {
+            *target.solved.get_or_init(|| {
+                let arm = solve(&PointRequest {
                     hand_point: target.hand_point,
                     target: target.part,
                     hand_rotation: target.reference.rotation,
                     swivel_offset: target.reference.swivel_offset,
-                })
-                .wrist
-            });
-            zone.depth(*wrist)
+                });
+                HandAt {
+                    wrist: arm.wrist,
+                    rotation: arm.hand_rotation,
+                }
+            })
         };
+        // How deep the wrist is planned there or the solve puts it; not solved where no wrist
+        // can be inside (any wrist lies the hand point's distance from the part).
         let wrist_depth = |zone: &KeepOut, target: &TargetMoment| {
-            zone.depth(target.reference.wrist)
-                .max(solved_depth(zone, target))
+            let planned = zone.depth(target.reference.wrist);
+            if zone.gap(target.part) > target.hand_point.length() {
+                return planned;
+            }
+            planned.max(zone.depth(solved(target).wrist))
+        };
+        // Likewise for the hand in the head; not solved where no hand can reach it.
+        let hand_depth = |zone: &HeadZone, target: &TargetMoment| {
+            let planned = zone.depth(&HandAt {
+                wrist: target.reference.wrist,
+                rotation: target.reference.rotation,
+            });
+            if zone.out_of_reach(target.part, target.hand_point.length()) {
+                return planned;
+            }
+            planned.max(zone.depth(&solved(target)))
         };
         HandClearance {
-            wrist: Clearance::new(zones.wrist, &targets, wrist_depth),
-            neck: Clearance {
-                radial: true,
-                ..Clearance::new(zones.neck, &targets, wrist_depth)
-            },
-            part: Clearance::new(zones.part, &targets, |zone, target| zone.depth(target.part)),
+            wrist: Clearance::along_targets(zones.wrist, &targets, wrist_depth),
+            neck: Clearance::radial(zones.neck, &targets, wrist_depth),
+            part: Clearance::along_targets(zones.part, &targets, |zone, target| {
+                zone.depth(target.part)
+            }),
+            head: Clearance::radial(zones.head, &targets, hand_depth),
         }
     }
 
@@ -240,18 +313,36 @@ impl HandClearance {
         solve: impl Fn(&PointRequest) -> ArmPose,
     ) -> (PointRequest, ArmPose) {
         let mut request = planned;
-        request.target += self.wrist.push(t, wrist);
-        // The neck's push sees the wrist where the torso's left it.
-        request.target += self.neck.push(t, wrist + (request.target - planned.target));
-        request.target += self.part.push(t, request.target);
-        let arm = solve(&request);
-        let push = self.wrist.push(t, arm.wrist) + self.neck.push(t, arm.wrist);
-        if push.length() <= SOLVED_WRIST_PUSH {
-            return (request, arm);
+        // Each push sees the hand where the ones before it left it.
+        let moved = |request: &PointRequest| request.target - planned.target;
+        request.target += self.wrist.push(t, &wrist);
+        request.target += self.neck.push(t, &(wrist + moved(&request)));
+        request.target += self.part.push(t, &request.target);
+        let hand = HandAt {
+            wrist: wrist + moved(&request),
+            rotation: planned.hand_rotation,
+        };
+        request.target += self.head.push(t, &hand);
+        let mut arm = solve(&request);
+        for _ in 0..SOLVED_PUSH_ROUNDS {
+            let push = self.push_arm(t, &arm);
+            if push.length() <= SOLVED_WRIST_PUSH {
+                break;
+            }
+            request.target += push;
+            arm = solve(&request);
         }
-        request.target += push;
-        let arm = solve(&request);
         (request, arm)
+    }
+
+    /// The move that takes the hand of the solved `arm` out of the zones at `t`, its wrist
+    /// out of the torso's and the neck's, the hand out of the head (zero when it is out).
+    pub fn push_arm(&self, t: f32, arm: &ArmPose) -> Vec3 {
+        let hand = HandAt {
+            wrist: arm.wrist,
+            rotation: arm.hand_rotation,
+        };
+        self.wrist.push(t, &arm.wrist) + self.neck.push(t, &arm.wrist) + self.head.push(t, &hand)
     }
 }
 
@@ -273,7 +364,7 @@ mod tests {
         )
     }
 
-    fn clearance(moments: &[(f32, f32)]) -> Clearance {
+    fn clearance(moments: &[(f32, f32)]) -> Clearance<KeepOut> {
         Clearance {
             keep_out: Some(zone()),
             moments: moments
@@ -281,10 +372,9 @@ mod tests {
                 .map(|&(time, depth)| Moment {
                     time,
                     depth,
-                    out: Vec3::Z,
+                    out: Some(Vec3::Z),
                 })
                 .collect(),
-            radial: false,
         }
     }
 
@@ -306,7 +396,7 @@ mod tests {
         // The target's place faces forward (+Z); the zone reaches 0.19 m from the axis.
         let c = clearance(&[(0.5, 0.0)]);
         let wrist = Vec3::new(0.0, 1.2, 0.05);
-        let moved = wrist + c.push(1.0, wrist);
+        let moved = wrist + c.push(1.0, &wrist);
         assert!(
             (moved - Vec3::new(0.0, 1.2, 0.19)).length() < 1e-5,
             "{moved}"
@@ -314,13 +404,13 @@ mod tests {
         // A wrist gone round to the side (or behind the axis) still comes out in front,
         // where the hand came from, not through the side.
         let beside = Vec3::new(0.12, 1.2, -0.02);
-        let moved = beside + c.push(1.0, beside);
+        let moved = beside + c.push(1.0, &beside);
         assert!(moved.x == beside.x && moved.z > 0.1, "{moved}");
         let out = Vec3::new(moved.x, 0.0, moved.z).length();
         assert!((out - 0.19).abs() < 1e-5, "{moved}");
         // Outside the zone: nothing.
-        assert_eq!(c.push(1.0, Vec3::new(0.0, 1.2, 0.25)), Vec3::ZERO);
+        assert_eq!(c.push(1.0, &Vec3::new(0.0, 1.2, 0.25)), Vec3::ZERO);
         // No deeper than allowed: nothing.
-        assert_eq!(clearance(&[(1.0, 0.15)]).push(1.0, wrist), Vec3::ZERO);
+        assert_eq!(clearance(&[(1.0, 0.15)]).push(1.0, &wrist), Vec3::ZERO);
     }
 }

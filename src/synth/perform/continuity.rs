@@ -10,8 +10,9 @@
 
 use std::f32::consts::{PI, TAU};
 
-use glam::Quat;
+use glam::{Quat, Vec3};
 
+use super::clearance::SOLVED_WRIST_PUSH;
 use crate::synth::arm::{ArmEnvironment, ArmPose, ArmRequest, ArmRig, solve_arm};
 use crate::synth::place::hand_point::PointRequest;
 
@@ -120,7 +121,12 @@ impl ArmContinuity {
     /// The arm to show for the next frame, `dt` seconds after the last, given `fresh`, this
     /// frame's own placement of `request` (`place_hand_point_from`, cold), the hand's next
     /// notated target moment being `until_target` seconds away: a cross-fade ends by then,
-    /// so the hand is exactly placed when the notation says.
+    /// so the hand is exactly placed when the notation says. `keep_out(arm)` is the move
+    /// that takes an arm's hand out of the body's keep-out zones (`clearance.rs`), which the
+    /// fresh solution has made: a cross-fade between two solutions clear of the head can
+    /// still turn the palm into it (NGT KAST's fists under the chin, 29 mm), and is moved
+    /// out that much.
+    #[allow(clippy::too_many_arguments)]
     pub fn solve(
         &mut self,
         rig: &ArmRig,
@@ -129,6 +135,7 @@ impl ArmContinuity {
         fresh: ArmPose,
         dt: f32,
         until_target: f32,
+        keep_out: impl Fn(&ArmPose) -> Vec3,
     ) -> ArmPose {
         let miss = |arm: &ArmPose| {
             (arm.wrist + arm.hand_rotation * request.hand_point).distance(request.target)
@@ -201,10 +208,11 @@ impl ArmContinuity {
                     }
                 }
                 let arm = match bridged {
-                    Some(arm) => arm,
+                    Some(arm) => kept_out(rig, environment, request, arm, &keep_out),
                     None if fade.elapsed < fade.length => {
                         let w = smoothstep(fade);
-                        blend(rig, &fade.from, &fresh, w, &mut fade.ends)
+                        let arm = blend(rig, &fade.from, &fresh, w, &mut fade.ends);
+                        kept_out(rig, environment, request, arm, &keep_out)
                     }
                     None => fresh,
                 };
@@ -259,6 +267,39 @@ fn bridge(
     }
     arm.orientation_error = arm.hand_rotation.angle_between(request.hand_rotation);
     (arm, rotation)
+}
+
+/// `arm`, or where its hand intrudes into the keep-out zones by more than
+/// [`SOLVED_WRIST_PUSH`], the arm with its hand moved out by that much (its wrist moved, its
+/// rotation and swivel kept, as far as the solve reaches them), if that takes it further out.
+/// The orientation error is against `request`'s rotation.
+fn kept_out(
+    rig: &ArmRig,
+    environment: &ArmEnvironment,
+    request: &PointRequest,
+    arm: ArmPose,
+    keep_out: &impl Fn(&ArmPose) -> Vec3,
+) -> ArmPose {
+    let push = keep_out(&arm);
+    if push.length() <= SOLVED_WRIST_PUSH {
+        return arm;
+    }
+    let mut moved = solve_arm(
+        rig,
+        environment,
+        &ArmRequest {
+            wrist: arm.wrist + push,
+            hand_rotation: Some(arm.hand_rotation),
+            swivel: Some(arm.swivel),
+            use_clavicle: true,
+        },
+    );
+    moved.orientation_error = moved.hand_rotation.angle_between(request.hand_rotation);
+    if keep_out(&moved).length() < push.length() {
+        moved
+    } else {
+        arm
+    }
 }
 
 /// Rounds of "ask for the rotation the wrist reached" in a bridge; they converge

@@ -7,8 +7,8 @@
 //! targets through the hand's [`hand_point`] kinematics); [`score`] lays the signs out on
 //! both hands' [`timeline`]s, blending each into the next, from rest to rest; the
 //! [`performer`] drives the [`channels`] (damped controllers following the references read
-//! ahead by their lag), solves the arms by IK every frame (the wrist kept out of the torso by
-//! [`clearance`]), adds [`ambient`] motion and writes
+//! ahead by their lag), solves the arms by IK every frame (the wrist kept out of the torso and
+//! neck, the hand out of the head, by [`clearance`]), adds [`ambient`] motion and writes
 //! the poses. See `docs/synthesis.md`, "Performer".
 
 pub mod ambient;

@@ -25,6 +25,7 @@ use crate::metrics::body::forearm_wrist_radius;
 use crate::synth::Side;
 use crate::synth::animation::{Animation, SynthWarning, TargetMark, WarningKind};
 use crate::synth::arm::{ArmEnvironment, ArmPose, ArmRig};
+use crate::synth::head_zone::HeadZone;
 use crate::synth::place::Placer;
 use crate::synth::place::hand_point::{PointRequest, place_hand_point_from};
 use crate::synth::rig::{RigError, arm_environment, arm_rig};
@@ -56,6 +57,8 @@ pub struct PerformerHand {
     pub rest: HandRef,
     /// The arm's and hand's joints in the pose.
     pub joints: ArmJoints,
+    /// The head as this hand keeps out of it (none: the body has no head solids).
+    pub head: Option<HeadZone>,
 }
 
 /// A reusable performer for one avatar: the editor keeps one and calls
@@ -98,6 +101,7 @@ impl Performer {
                 chain,
                 rest,
                 joints: ArmJoints::new(avatar, side)?,
+                head: HeadZone::new(avatar, side)?,
             })
         };
         Ok(Performer {
@@ -268,6 +272,7 @@ impl Performer {
                     wrist: self.keep_out(k),
                     part: self.part_keep_out(),
                     neck: self.neck_keep_out(k),
+                    head: hand.head.clone(),
                 },
                 &hand.chain,
                 score.hand(hand.side),
@@ -315,6 +320,7 @@ impl Performer {
                     fresh,
                     1.0 / fps,
                     until_target,
+                    |arm| clearance[k].push_arm(t, arm),
                 );
                 hand.joints.write(&arm, &now.shape.to_pose(), &mut pose);
                 travel[k] = last[k]
