@@ -1,8 +1,8 @@
 //! The arms stay out of the torso in real NGT signs, on both built-in avatars, measured by
 //! `metrics::report` (the same capsules as the corpus table, docs/synthesis.md §9):
 //! hands meeting in front of the chest are moved out until the wrists clear it (§7), a
-//! "between" place on the body is on the skin, not inside it, and movements keep the wrist
-//! out of the torso and the neck (§8).
+//! "between" place on the body is on the skin, not inside it, movements keep the wrist out
+//! of the torso and the neck (§8), and the hand keeps out of the head (§7, §8).
 
 mod perform_support;
 
@@ -220,20 +220,63 @@ fn a_hand_whose_arm_cannot_clear_the_body_is_placed_further_forward() {
 
 /// A movement from a place at the shoulder or beside the head that runs across at its depth
 /// passes the neck, which the torso proxy does not cover (it ends at the chest): the wrist
-/// keeps out of the neck as it does out of the torso, round in front of it
-/// (docs/synthesis.md §8). Before, without ambient motion, NGT ALWEER's right hand went
-/// 71 / 72 mm into the head capsule (default / compact avatar) and HERFST's 79 / 76 mm; now
-/// 21–26 mm, about what a hand at the face has in that capsule (it stands 16 mm proud of the
-/// jaw).
+/// keeps out of the neck as it does out of the torso, round in front of it, and the hand out
+/// of the head's solids (docs/synthesis.md §8). Before the neck's keep-out, without ambient
+/// motion, NGT ALWEER's right hand went 71 / 72 mm into the old jaw–cranium capsule
+/// (default / compact avatar) and HERFST's 79 / 76 mm; before the head's, 27 / 25 mm and
+/// 5.5 / 8.6 mm into the head's solids.
 #[test]
 fn a_hand_passing_the_neck_goes_round_in_front_of_it() {
-    for gloss in ["ALWEER", "HERFST"] {
-        for (avatar, depth) in deepest(gloss, BodyPair::HandHead(Side::Right)) {
-            assert!(
-                depth < 0.035,
-                "{gloss} on {avatar}: the right hand {:.1} mm into the head",
-                depth * 1e3
-            );
+    assert_hands_out_of_the_head(&["ALWEER", "HERFST"]);
+}
+
+/// Both hands of each NGT sign in `glosses` stay out of the head's solids (cranium, jaw,
+/// nose, neck) on every built-in avatar, within the metrics' tolerance.
+fn assert_hands_out_of_the_head(glosses: &[&str]) {
+    for gloss in glosses {
+        for side in Side::BOTH {
+            for (avatar, depth) in deepest(gloss, BodyPair::HandHead(side)) {
+                assert!(
+                    depth <= PENETRATION_TOLERANCE,
+                    "{gloss} on {avatar}: the {side:?} hand {:.1} mm into the head",
+                    depth * 1e3
+                );
+            }
         }
+    }
+}
+
+/// A hand keeps out of the head as it does out of the torso (docs/synthesis.md §7, §8): a
+/// place close to the face or neck where the hand, turned as notated, would be inside moves
+/// out (reported), a movement from or past the face is pushed out of the head's solids as
+/// far as its targets allow, and so is a cross-fade between two arm solutions. Before,
+/// without ambient motion (default / compact avatar), the palm went into the head by:
+/// OLIEBOL 49 / 44 mm (the hand moving down from the nose), KAPPER 48 / 47 (over the
+/// forehead), SCHITTEREND's left hand 47 / 40 (placed in the neck), BENZINE 31 / 42,
+/// VERZINNEN 35 / 33, GEDULD 31 / 27, KASTANJE 30 / 27, MILIEU 24 / 27, SIMPEL 23 / 22.
+#[test]
+fn a_hand_keeps_out_of_the_head() {
+    assert_hands_out_of_the_head(&[
+        "OLIEBOL",
+        "KAPPER",
+        "SCHITTEREND",
+        "BENZINE",
+        "VERZINNEN",
+        "GEDULD",
+        "KASTANJE",
+        "MILIEU",
+        "SIMPEL",
+    ]);
+    let sign = ngt("SCHITTEREND").remove(0);
+    for avatar in avatars() {
+        let animation = performed(&avatar, &sign);
+        assert!(
+            animation
+                .warnings
+                .iter()
+                .any(|w| w.message.contains("mm out from the head")),
+            "SCHITTEREND on {}: the left hand's move out of the neck is not reported",
+            avatar.name
+        );
     }
 }

@@ -21,6 +21,7 @@ use crate::synth::WarningKind;
 use crate::synth::arm::solve::REACH_TOLERANCE;
 use crate::synth::arm::{ArmEnvironment, ArmPose, ArmRig};
 use crate::synth::handshape::{HandGeometry, HandPose};
+use crate::synth::head_zone::{HandAt, HeadZone};
 use crate::synth::orientation::HandFrame;
 use crate::synth::rig::{RigError, arm_environment, arm_rig, hand_geometry};
 use crate::synth::side::Side;
@@ -34,6 +35,8 @@ pub(super) struct Limb {
     pub joints: HandJoints,
     /// The forearm's radius at the wrist (m), for keeping the wrist out of the torso.
     pub wrist_radius: f32,
+    /// The head as this hand keeps out of it.
+    pub head: Option<HeadZone>,
 }
 
 /// Whether a posture starts a sign or is where one of its movements ends.
@@ -105,6 +108,7 @@ impl Placer {
                 joints: HandJoints::new(avatar, side)?,
                 wrist_radius: crate::metrics::body::forearm_wrist_radius(avatar, side)
                     .unwrap_or(arm_rig(avatar, side)?.forearm_radius),
+                head: HeadZone::new(avatar, side)?,
             })
         };
         Ok(Placer {
@@ -341,6 +345,22 @@ impl Placer {
                 (side, &spot.label),
                 spot.target.distance(start),
                 "out from the body: turned as notated, the wrist would be inside the torso",
+            );
+            let start = spot.target;
+            for _ in 0..CLEAR_ROUNDS {
+                let push = self.head_push(side, &arm, spot.target);
+                if push == Vec3::ZERO {
+                    break;
+                }
+                spot.target += push;
+                (swivel_offset, arm) = solve(spot.target);
+            }
+            report_move(
+                warnings,
+                (move_kind(body_contact), body_contact),
+                (side, &spot.label),
+                spot.target.distance(start),
+                "out from the head: turned as notated, the hand would be inside the head or neck",
             );
         }
         if movable
@@ -605,6 +625,23 @@ impl Placer {
             .or_else(|| zone.outward(wrist))
             .unwrap_or(limb.rig.body.forward);
         zone.exit_along(wrist, out)
+    }
+
+    /// How far `place`, where `arm` puts the hand on `side`, must move to take the hand (its
+    /// palm's capsule) out of the head's solids: out on the side of the place, along the
+    /// normal there of the solid nearest it (zero when the hand is out). A place close to
+    /// the neck or the face with the hand turned into it (NGT SCHITTEREND's left hand at the
+    /// neck, KAST's fists under the chin) put the palm 30–46 mm into the neck. The normal at
+    /// the hand would be wrong when the wrist is deep in the jaw: it pointed down and back.
+    fn head_push(&self, side: Side, arm: &ArmPose, place: Vec3) -> Vec3 {
+        let Some(zone) = &self.limb(side).head else {
+            return Vec3::ZERO;
+        };
+        let hand = HandAt {
+            wrist: arm.wrist,
+            rotation: arm.hand_rotation,
+        };
+        zone.push_out(&hand, zone.outward_at(place), 0.0)
     }
 }
 
