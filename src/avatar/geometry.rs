@@ -82,7 +82,7 @@ const AXIS_SEARCH_STEPS: usize = 40;
 impl Shape {
     /// A sphere around the solid (centre, radius): what is farther than its radius from the
     /// centre is outside.
-    fn bounding_sphere(&self) -> (Vec3, f32) {
+    pub fn bounding_sphere(&self) -> (Vec3, f32) {
         match *self {
             Shape::Capsule {
                 a,

@@ -14,6 +14,7 @@ use glam::{Quat, Vec3};
 use crate::avatar::{Avatar, Shape, Side};
 use crate::metrics::Capsule;
 use crate::metrics::body::{HEAD_PARTS, HandAxis};
+use crate::metrics::capsule::closest_point_on_segment;
 use crate::synth::rig::RigError;
 
 /// Rounds of "move out by what is still too deep" in [`HeadZone::push_out`]: the first move
@@ -37,6 +38,9 @@ pub struct HandAt {
 pub struct HeadZone {
     /// The head's solids in the rest pose (world).
     solids: Vec<Shape>,
+    /// A sphere around them all (centre, radius): a hand clear of it, as a hand in front of
+    /// the chest is, needs no solid checked (each frame asks).
+    bound: (Vec3, f32),
     hand: HandAxis,
 }
 
@@ -52,8 +56,15 @@ impl HeadZone {
         if solids.is_empty() {
             return Ok(None);
         }
+        let spheres: Vec<(Vec3, f32)> = solids.iter().map(Shape::bounding_sphere).collect();
+        let centre = spheres.iter().map(|s| s.0).sum::<Vec3>() / spheres.len() as f32;
+        let radius = spheres
+            .iter()
+            .map(|(c, r)| c.distance(centre) + r)
+            .fold(0.0, f32::max);
         Ok(Some(HeadZone {
             solids,
+            bound: (centre, radius),
             hand: HandAxis::of(avatar, side)?,
         }))
     }
@@ -67,6 +78,11 @@ impl HeadZone {
     /// of every solid's bounding sphere.
     fn deepest(&self, hand: &HandAt) -> Option<(f32, Vec3)> {
         let capsule = self.capsule(hand);
+        let (centre, bound) = self.bound;
+        let (_, nearest) = closest_point_on_segment(centre, capsule.a, capsule.b);
+        if nearest.distance(centre) - bound >= capsule.radius {
+            return None;
+        }
         self.solids
             .iter()
             .filter(|solid| solid.may_reach(capsule.a, capsule.b, capsule.radius))
