@@ -7,6 +7,7 @@
 //! The editor ([`app`]) re-runs the pipeline on every edit.
 
 pub mod app;
+pub mod atan;
 pub mod avatar;
 pub mod export;
 pub mod lexicon;

@@ -8,6 +8,8 @@
 
 use glam::{Quat, Vec3};
 
+use crate::atan::{atan2, scaled_axis};
+
 /// An allowed range of one rotation component, radians (`min` ≤ 0 ≤ `max`).
 #[derive(Clone, Copy, Debug, PartialEq)]
 pub struct AxisRange {
@@ -240,7 +242,7 @@ impl JointLimits {
     /// Splits a joint rotation (relative to rest) into twist, flexion and abduction.
     pub fn components(&self, rotation: Quat) -> Components {
         let (swing, twist) = swing_twist(rotation, self.twist_axis);
-        let swing_vector = swing.to_scaled_axis();
+        let swing_vector = scaled_axis(swing);
         Components {
             twist,
             flexion: swing_vector.dot(self.flexion_axis),
@@ -345,7 +347,7 @@ pub fn swing_twist(rotation: Quat, axis: Vec3) -> (Quat, f32) {
         rotation
     };
     let projection = Vec3::new(q.x, q.y, q.z).dot(axis);
-    let twist_angle = 2.0 * projection.atan2(q.w);
+    let twist_angle = 2.0 * atan2(projection, q.w);
     let twist = Quat::from_axis_angle(axis, twist_angle);
     let swing = q * twist.conjugate();
     let twist_angle = if twist_angle > std::f32::consts::PI {

@@ -12,6 +12,7 @@
 use glam::{Quat, Vec3};
 
 use super::controller::{ScalarState, StepCoefficients, VectorState};
+use crate::atan::axis_angle;
 
 /// Path angles below this (radians, ≈ 0.00006°) count as "already there": the axis of such
 /// a rotation is numerically meaningless.
@@ -78,7 +79,7 @@ impl RotationChannel {
             delta = -delta;
             target = -target;
         }
-        let (axis, angle) = delta.to_axis_angle();
+        let (axis, angle) = axis_angle(delta);
         let (axis, angle) = if angle < NEGLIGIBLE_ANGLE || !axis.is_finite() {
             (omega.try_normalize().unwrap_or(Vec3::X), 0.0)
         } else {

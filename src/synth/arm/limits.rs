@@ -5,6 +5,7 @@
 use glam::{Quat, Vec3};
 
 use super::two_bone::BodyAxes;
+use crate::atan::atan2;
 use crate::metrics::JointRange;
 use crate::synth::Side;
 
@@ -60,14 +61,11 @@ impl ShoulderAngles {
         let axis = rotation * rest_axis;
         let down = -body.up;
         let elevation = axis.dot(down).clamp(-1.0, 1.0).acos();
-        let plane = axis.dot(body.forward).atan2(axis.dot(body.outward(side)));
+        let plane = atan2(axis.dot(body.forward), axis.dot(body.outward(side)));
         let swing = Quat::from_rotation_arc(rest_axis, axis);
         let swung_hinge = swing * rest_hinge;
         let hinge = rotation * rest_hinge;
-        let twist = swung_hinge
-            .cross(hinge)
-            .dot(axis)
-            .atan2(swung_hinge.dot(hinge));
+        let twist = atan2(swung_hinge.cross(hinge).dot(axis), swung_hinge.dot(hinge));
         // +twist about the upper arm (which points down at rest) turns a bent forearm
         // medially on the left arm: internal rotation. The right arm is the mirror.
         ShoulderAngles {

@@ -10,6 +10,7 @@ use std::f32::consts::PI;
 use glam::{Mat3, Quat, Vec3};
 
 use super::limits::ELBOW_FLEXION;
+use crate::atan::atan2;
 use crate::synth::Side;
 
 /// Margin (m) kept from a fully straight arm: at exactly L1 + L2 the hinge axis is undefined
@@ -161,7 +162,7 @@ impl RestArm {
         };
         let k = (d * d - l1 * l1 - l2 * l2) / (2.0 * l1 * l2).max(1e-9) - c0;
         let r = a.hypot(b).max(1e-9);
-        let phase = b.atan2(a);
+        let phase = atan2(b, a);
         let (lo, hi) = (ELBOW_FLEXION.min, ELBOW_FLEXION.max);
         let near_range = |t: f32| {
             let turns = ((lo + hi) * 0.5 - t) / std::f32::consts::TAU;

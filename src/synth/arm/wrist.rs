@@ -7,6 +7,7 @@
 
 use glam::{Quat, Vec3};
 
+use crate::atan::atan2;
 use crate::avatar::{AxisRange, JointLimits, swing_twist};
 use crate::synth::Side;
 
@@ -110,7 +111,7 @@ pub fn split_hand_rotation(forearm: Quat, wanted_hand: Quat, rest: &HandRestAxes
     let local = (forearm.conjugate() * wanted_hand).normalize();
     let v = Vec3::new(local.x, local.y, local.z);
     // T(−τ)·local has no component along w: tan(τ/2) = v·w / (q_w e·w + (e × v)·w).
-    let half = v.dot(w).atan2(local.w * e.dot(w) + e.cross(v).dot(w));
+    let half = atan2(v.dot(w), local.w * e.dot(w) + e.cross(v).dot(w));
     let twist = wrap_angle(2.0 * half);
     let range = rest.pronation_range();
     let mut pronation = twist.clamp(range.min, range.max);

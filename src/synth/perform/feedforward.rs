@@ -14,6 +14,7 @@ use glam::{Quat, Vec3};
 use super::reference::HandRef;
 use super::shape::{SHAPE_ANGLES, ShapeVector};
 use super::timeline::HandTimeline;
+use crate::atan::scaled_axis;
 
 /// Step of the central differences (s): 10 ms, well below the 0.2 s shortest transition
 /// (truncation error ~ (h/T)²) and well above f32 rounding of positions (1e-7 m / h³).
@@ -51,7 +52,7 @@ pub fn fed_reference(timeline: &HandTimeline, t: f32, lead: f32, omega: f32) -> 
     let turn = component(&|r| {
         let d = r.rotation * inverse;
         let d = if d.w < 0.0 { -d } else { d };
-        d.to_scaled_axis()
+        scaled_axis(d)
     })
     .clamp_length_max(MAX_ANGLE_CORRECTION);
     let mut shape = centre.shape;

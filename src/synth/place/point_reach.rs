@@ -13,6 +13,7 @@ use glam::{Quat, Vec3};
 
 use super::hand_point::PointRequest;
 
+use crate::atan::atan2;
 use crate::synth::arm::swivel::SwivelConstraints;
 use crate::synth::arm::{
     ArmEnvironment, ArmLengths, ArmPose, ArmRig, ElbowCircle, RestArm, choose_swivel,
@@ -86,7 +87,7 @@ pub fn reach_point(
     let toward = elbow_hint - circle.centre;
     let (along_u, along_v) = (toward.dot(circle.u), toward.dot(circle.v));
     let preferred = if along_u.hypot(along_v) > 1e-6 {
-        along_v.atan2(along_u)
+        atan2(along_v, along_u)
     } else {
         preferred_swivel(
             shoulder,
