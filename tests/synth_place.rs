@@ -193,6 +193,44 @@ fn close_keeps_the_hand_part_a_finger_breadth_off_the_site_and_touch_does_not() 
     }
 }
 
+/// A fingerspelled B (NGT's alphabet: a flat hand, fingers up, palm away, close at the
+/// right of the shoulders) is held there itself: the upper chest's normal leans up, and the
+/// heel of the hand, which leads along it, took the wrist to the site and held the hand up
+/// at the face with its palm 53° off the notation.
+#[test]
+fn a_hand_pointing_up_at_the_shoulders_is_held_there_and_not_by_its_wrist() {
+    let names =
+        "hamflathand,hamthumbacrossmod,hamextfingeru,hampalmd,hamshoulders,hamlrat,hamclose";
+    for avatar in avatars() {
+        let (placer, resolved) = resolve(&avatar, Side::Right, &spec(names));
+        let state = &resolved.dominant;
+        assert!(
+            !state.label.contains("wrist"),
+            "{}: {}",
+            avatar.name,
+            state.label
+        );
+        let w = world(&avatar, &placer, &resolved);
+        let shoulders = avatar.site("shoulders_right_at").unwrap();
+        let height = shoulders.rest_position(&avatar.skeleton).y;
+        let palm = avatar.site("r_palm").unwrap();
+        let palm_height = w.point(palm.parent, palm.offset).y;
+        assert!(
+            (palm_height - height).abs() < 0.06,
+            "{}: the palm's centre is {:.0} mm from the shoulders' height ({})",
+            avatar.name,
+            (palm_height - height) * 1e3,
+            state.label
+        );
+        assert!(
+            state.arm.orientation_error.to_degrees() < 22.5,
+            "{}: the hand is turned {:.0}° from the notation",
+            avatar.name,
+            state.arm.orientation_error.to_degrees()
+        );
+    }
+}
+
 #[test]
 fn a_location_on_the_other_hand_brings_the_fingertip_to_its_posed_palm() {
     for avatar in avatars() {

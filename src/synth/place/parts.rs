@@ -7,10 +7,11 @@
 //! nose, the palm of a flat hand laid on the chest). signloom makes that rule geometric: of
 //! the hand's candidate parts — the tips, pads and nails of the digits that stand free of the
 //! palm, the middle knuckles of the closed fingers, the palm, the back and the two edges of
-//! the hand, the back and pulse side of the wrist — it takes the one that lies furthest
-//! toward the site when the hand is shaped and turned as notated (the first to touch the
-//! site as the hand approaches along the site's normal). Parts within [`TIE_DISTANCE`] of the front-most are one contact face, and
-//! among them a fingertip wins over a pad, a pad over the palm, and so on
+//! the hand, the back and pulse side of the wrist (only for a hand pointing away from the
+//! site, [`HEEL_AXIS_COS`]) — it takes the one that lies furthest toward the site when the
+//! hand is shaped and turned as notated (the first to touch the site as the hand approaches
+//! along the site's normal). Parts within [`TIE_DISTANCE`] of the front-most are one contact
+//! face, and among them a fingertip wins over a pad, a pad over the palm, and so on
 //! ([`CandidateKind`]). In neutral space, where nothing is touched, the reference point is
 //! the centre of the palm (the hand is "at" a grid point).
 
@@ -29,6 +30,12 @@ pub const TIE_DISTANCE: f32 = 0.008;
 /// least this fraction of its rest distance from the wrist: a closed finger's tip comes back
 /// to ≈ 50 % of it, a bent (`400`) one stays above 85 %.
 pub const FREE_DIGIT_REACH: f32 = 0.75;
+/// The heel of the hand (wrist back and pulse) is a candidate only when the hand points away
+/// from the site, its axis (wrist to the middle of the hand) within 30° of the direction from
+/// the site to the hand (cos 30°): the heel leads a hand pointing away, and otherwise only
+/// by the tilt of the site's normal — the upper chest's leans up 37°, which took the wrist,
+/// not the hand, to a site at the shoulders and held a fingerspelled hand up at the face.
+pub const HEEL_AXIS_COS: f32 = 0.866;
 
 /// A point of the hand, in the three forms the synthesis needs.
 #[derive(Clone, Debug, PartialEq)]
@@ -201,8 +208,13 @@ pub fn default_part(
     candidates.push((CandidateKind::Edge, format!("{p}thumbside")));
     candidates.push((CandidateKind::Edge, format!("{p}pinkyside")));
     // The heel of the hand: what meets a site behind a hand whose fingers point away from it.
-    candidates.push((CandidateKind::Wrist, format!("{p}wristback")));
-    candidates.push((CandidateKind::Wrist, format!("{p}wristpulse")));
+    let palm = site_part(avatar, frames, &format!("{p}palm"))?;
+    let back = site_part(avatar, frames, &format!("{p}handback"))?;
+    let axis = (rotation * (palm.point + back.point)).normalize_or_zero();
+    if axis.dot(toward.normalize_or_zero()) <= -HEEL_AXIS_COS {
+        candidates.push((CandidateKind::Wrist, format!("{p}wristback")));
+        candidates.push((CandidateKind::Wrist, format!("{p}wristpulse")));
+    }
     let scored: Vec<(CandidateKind, HandPart, f32)> = candidates
         .into_iter()
         .filter_map(|(kind, name)| {
