@@ -323,9 +323,10 @@ const PARALLEL_TARGET_SIGNS: &str = "AANWIJZEN AFNEMEN-CL{BLOED} BENAUWDHEID BLO
     TIJD_HEBBEN-AM{NEGATIE}-SQ TIJD_HEBBEN-SQ TOLK TOT U UITBLAZEN-AM{KAARS} VEGANISTISCH \
     VEGETARISCH VERHOGING VERLEDEN VERTALING WENS WENSEN";
 
-/// Summed, all 42 ended a target 77–349 mm off; bent onto the target, 7 still miss one by
-/// more than the location tolerance (BLOEDDRUK, PRIK, ROEPEN-DI ×2, TEL_3-GR, TOLK,
-/// VERLEDEN: e.g. a repeated `tgt_motion` inside the `par_motion`, not lifted out).
+/// Summed, all 42 ended a target 77–349 mm off; bent onto the target, 5 still miss one by
+/// more than the location tolerance at 30 fps (BLOEDDRUK: a repeated `tgt_motion` inside
+/// the `par_motion`, not lifted out; DRUKKEND: both hands sent to one place; TEL_3-GR,
+/// TOLK, VERLEDEN by 19–30 mm); 7 did before 2026-12-22.
 #[test]
 fn signs_with_a_movement_in_parallel_with_a_target_reach_their_targets() {
     use signloom::metrics::report;
@@ -348,7 +349,7 @@ fn signs_with_a_movement_in_parallel_with_a_target_reach_their_targets() {
         .filter(|(_, worst)| *worst > LOCATION_TOLERANCE)
         .collect();
     assert!(
-        missed.len() * 6 <= glosses.len(),
+        missed.len() * 8 <= glosses.len(),
         "{} of {} miss a target (mm): {missed:?}",
         missed.len(),
         glosses.len()
