@@ -7,12 +7,12 @@
 //! The editor ([`app`]) re-runs the pipeline on every edit.
 
 pub mod app;
-pub mod atan;
 pub mod avatar;
 pub mod export;
 pub mod lexicon;
 pub mod metrics;
 pub mod notation;
+pub mod numeric;
 pub mod phonology;
 pub mod render;
 pub mod sigml;

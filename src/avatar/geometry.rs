@@ -4,6 +4,7 @@
 
 use super::measurements::Measurements;
 use super::skeleton::{JointId, Side, Skeleton};
+use crate::numeric::convex_minimum;
 use glam::Vec3;
 
 /// One analytic solid, in its joint's rest frame (axes = world axes in the rest pose).
@@ -102,22 +103,7 @@ impl Shape {
     /// parameter `s` in `[0, 1]` and the signed distance there. The signed distance of a
     /// convex solid is convex along a line, so a ternary search finds it.
     pub fn deepest_on_segment(&self, a: Vec3, b: Vec3) -> (f32, f32) {
-        let at = |s: f32| self.signed_distance(a.lerp(b, s));
-        let (mut low, mut high) = (0.0f32, 1.0f32);
-        for _ in 0..AXIS_SEARCH_STEPS {
-            let m1 = low + (high - low) / 3.0;
-            let m2 = high - (high - low) / 3.0;
-            if at(m1) <= at(m2) {
-                high = m2;
-            } else {
-                low = m1;
-            }
-        }
-        [0.5 * (low + high), 0.0, 1.0]
-            .map(|s| (s, at(s)))
-            .into_iter()
-            .min_by(|x, y| x.1.total_cmp(&y.1))
-            .expect("three candidates")
+        convex_minimum(|s| self.signed_distance(a.lerp(b, s)), AXIS_SEARCH_STEPS)
     }
 
     /// How deep the capsule of axis `a`–`b` (same frame) and `radius` reaches into the solid

@@ -8,7 +8,7 @@
 
 use glam::{Quat, Vec3};
 
-use crate::atan::{atan2, scaled_axis};
+use crate::numeric::{atan2, scaled_axis};
 
 /// An allowed range of one rotation component, radians (`min` ≤ 0 ≤ `max`).
 #[derive(Clone, Copy, Debug, PartialEq)]

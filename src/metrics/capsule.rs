@@ -5,6 +5,8 @@
 
 use glam::Vec3;
 
+use crate::numeric::convex_minimum;
+
 /// Squared lengths below this (m²) count as a degenerate (point) segment: 1e-12 m² is a
 /// 1 µm segment, far below any body part and above f32 noise at body scale.
 const DEGENERATE_SEGMENT_SQUARED: f32 = 1e-12;
@@ -189,17 +191,7 @@ impl TaperedCapsule {
                 - self.radius_at(s)
                 - other.radius
         };
-        let (mut low, mut high) = (0.0f32, 1.0f32);
-        for _ in 0..TAPER_SEARCH_STEPS {
-            let m1 = low + (high - low) / 3.0;
-            let m2 = high - (high - low) / 3.0;
-            if at(m1) <= at(m2) {
-                high = m2;
-            } else {
-                low = m1;
-            }
-        }
-        at(0.5 * (low + high)).min(at(0.0)).min(at(1.0))
+        convex_minimum(at, TAPER_SEARCH_STEPS).1
     }
 
     /// Penetration depth into `other` (0 when apart or touching).

@@ -12,7 +12,7 @@
 use glam::{Quat, Vec3};
 
 use super::controller::{ScalarState, StepCoefficients, VectorState};
-use crate::atan::axis_angle;
+use crate::numeric::axis_angle;
 
 /// Path angles below this (radians, ≈ 0.00006°) count as "already there": the axis of such
 /// a rotation is numerically meaningless.

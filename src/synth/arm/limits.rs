@@ -5,8 +5,8 @@
 use glam::{Quat, Vec3};
 
 use super::two_bone::BodyAxes;
-use crate::atan::atan2;
 use crate::metrics::JointRange;
+use crate::numeric::atan2;
 use crate::synth::Side;
 
 /// Elbow flexion 0–150° (AAOS), from the avatar's rest pose (as its elbow limits measure

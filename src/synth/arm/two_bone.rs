@@ -10,7 +10,7 @@ use std::f32::consts::PI;
 use glam::{Mat3, Quat, Vec3};
 
 use super::limits::ELBOW_FLEXION;
-use crate::atan::atan2;
+use crate::numeric::atan2;
 use crate::synth::Side;
 
 /// Margin (m) kept from a fully straight arm: at exactly L1 + L2 the hinge axis is undefined

@@ -7,8 +7,8 @@
 
 use glam::{Quat, Vec3};
 
-use crate::atan::atan2;
 use crate::avatar::{AxisRange, JointLimits, swing_twist};
+use crate::numeric::atan2;
 use crate::synth::Side;
 
 /// The forearm's and the wrist's rest axes and limits (world, rest pose).

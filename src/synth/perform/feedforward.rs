@@ -14,7 +14,7 @@ use glam::{Quat, Vec3};
 use super::reference::HandRef;
 use super::shape::{SHAPE_ANGLES, ShapeVector};
 use super::timeline::HandTimeline;
-use crate::atan::scaled_axis;
+use crate::numeric::scaled_axis;
 
 /// Step of the central differences (s): 10 ms, well below the 0.2 s shortest transition
 /// (truncation error ~ (h/T)²) and well above f32 rounding of positions (1e-7 m / h³).

@@ -13,7 +13,7 @@ use glam::{Quat, Vec3};
 
 use super::hand_point::PointRequest;
 
-use crate::atan::atan2;
+use crate::numeric::atan2;
 use crate::synth::arm::swivel::SwivelConstraints;
 use crate::synth::arm::{
     ArmEnvironment, ArmLengths, ArmPose, ArmRig, ElbowCircle, RestArm, choose_swivel,

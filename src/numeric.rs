@@ -1,10 +1,11 @@
-//! A two-argument arctangent for the synthesis kernels' hot loops, and the quaternion
-//! axis–angle built on it. The joint-limit clamps, the shoulder's angles, the wrist's split
-//! and the rotation channels call `atan2` tens of thousands of times per performed sign, and
-//! the C library's costs ≈ 110 instructions a call (10 % of a typical sign's instructions).
-//! This one costs under half of that and stays within 2e-7 rad of the exact value (`f32`
-//! spacing at π is 2.4e-7), so angles compare and clamp as before.
+//! Numeric kernels the synthesis and the metrics share.
 //!
+//! **Arctangent.** A two-argument arctangent for the synthesis kernels' hot loops, and the
+//! quaternion axis–angle built on it. The joint-limit clamps, the shoulder's angles, the
+//! wrist's split and the rotation channels call `atan2` tens of thousands of times per
+//! performed sign, and the C library's costs ≈ 110 instructions a call (10 % of a typical
+//! sign's instructions). This one costs under half of that and stays within 2e-7 rad of the
+//! exact value (`f32` spacing at π is 2.4e-7), so angles compare and clamp as before.
 //! Method (as in Cody & Waite / fdlibm): the ratio of the smaller to the larger magnitude lies
 //! in [0, 1]; above tan 15° it is reduced by the addition formula with tan 30°, which leaves
 //! an argument within ±tan 15°, where six terms of the arctangent's series are exact to
@@ -64,6 +65,28 @@ fn atan_small(t: f64) -> f64 {
         + s * (-1.0 / 3.0
             + s * (1.0 / 5.0 + s * (-1.0 / 7.0 + s * (1.0 / 9.0 + s * (-1.0 / 11.0)))));
     t * series
+}
+
+/// Where on [0, 1] a convex function is least (a ternary search of `steps` rounds, each
+/// keeping two thirds of the interval), and its value there, the ends included: the
+/// distance of a segment's points to a convex solid, or between capsules, is convex along
+/// the segment.
+pub fn convex_minimum(f: impl Fn(f32) -> f32, steps: usize) -> (f32, f32) {
+    let (mut low, mut high) = (0.0f32, 1.0f32);
+    for _ in 0..steps {
+        let m1 = low + (high - low) / 3.0;
+        let m2 = high - (high - low) / 3.0;
+        if f(m1) <= f(m2) {
+            high = m2;
+        } else {
+            low = m1;
+        }
+    }
+    [0.5 * (low + high), 0.0, 1.0]
+        .map(|s| (s, f(s)))
+        .into_iter()
+        .min_by(|x, y| x.1.total_cmp(&y.1))
+        .expect("three candidates")
 }
 
 /// The unit axis and angle (in [0, 2π]) of a unit quaternion, as glam's
@@ -147,6 +170,14 @@ mod tests {
         assert_eq!(atan2(2.0, 0.0), FRAC_PI_2);
         assert_eq!(atan2(0.0, -2.0), PI);
         assert_eq!(atan2(-0.0, -2.0), -PI);
+    }
+
+    #[test]
+    fn the_least_value_of_a_convex_function_is_found_inside_or_at_an_end() {
+        let (s, v) = convex_minimum(|s| (s - 0.3).abs() + 1.0, 40);
+        assert!((s - 0.3).abs() < 1e-5 && (v - 1.0).abs() < 1e-5, "{s} {v}");
+        assert_eq!(convex_minimum(|s| s, 40), (0.0, 0.0));
+        assert_eq!(convex_minimum(|s| -s, 40), (1.0, -1.0));
     }
 
     #[test]
