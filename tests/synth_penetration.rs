@@ -63,17 +63,10 @@ fn assert_forearms_and_hands_out_of_the_torso(glosses: &[&str]) {
 /// targets, see docs/synthesis.md §11.)
 #[test]
 fn hands_meeting_in_front_of_the_chest_keep_the_forearms_out_of_it() {
-    for gloss in ["AARDAPPEL", "AFWASSEN", "AARDE-AM{GROND}"] {
-        for side in Side::BOTH {
-            for (avatar, depth) in deepest(gloss, BodyPair::ForearmTorso(side)) {
-                assert!(
-                    depth <= PENETRATION_TOLERANCE,
-                    "{gloss} on {avatar}: {side:?} forearm {:.1} mm in the torso",
-                    depth * 1e3
-                );
-            }
-        }
-    }
+    assert_apart(
+        &["AARDAPPEL", "AFWASSEN", "AARDE-AM{GROND}"],
+        BodyPair::ForearmTorso,
+    );
 }
 
 /// NGT VAREN: the middle fingertips meet close to the chest with the fingers forward, so the
@@ -233,12 +226,19 @@ fn a_hand_passing_the_neck_goes_round_in_front_of_it() {
 /// Both hands of each NGT sign in `glosses` stay out of the head's solids (cranium, jaw,
 /// nose, neck) on every built-in avatar, within the metrics' tolerance.
 fn assert_hands_out_of_the_head(glosses: &[&str]) {
+    assert_apart(glosses, BodyPair::HandHead);
+}
+
+/// For each NGT sign in `glosses`, the pair `pair` of each side stays apart on every
+/// built-in avatar, within the metrics' tolerance.
+fn assert_apart(glosses: &[&str], pair: fn(Side) -> BodyPair) {
     for gloss in glosses {
         for side in Side::BOTH {
-            for (avatar, depth) in deepest(gloss, BodyPair::HandHead(side)) {
+            for (avatar, depth) in deepest(gloss, pair(side)) {
                 assert!(
                     depth <= PENETRATION_TOLERANCE,
-                    "{gloss} on {avatar}: the {side:?} hand {:.1} mm into the head",
+                    "{gloss} on {avatar}: {} {:.1} mm deep",
+                    pair(side).describe(),
                     depth * 1e3
                 );
             }

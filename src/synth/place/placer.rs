@@ -330,38 +330,35 @@ impl Placer {
                     "forward: turned as notated, the hand cannot reach it so near the shoulder",
                 );
             }
-            let start = spot.target;
-            for _ in 0..CLEAR_ROUNDS {
-                let push = self.wrist_push(side, arm.wrist, spot.target);
-                if push == Vec3::ZERO {
-                    break;
+            // Out of the torso, then out of the head, each move reported.
+            let keep_outs: [(ClearPush, &str); 2] = [
+                (
+                    |placer, side, arm, place| placer.wrist_push(side, arm.wrist, place),
+                    "out from the body: turned as notated, the wrist would be inside the torso",
+                ),
+                (
+                    Placer::head_push,
+                    "out from the head: turned as notated, the hand would be inside the head or neck",
+                ),
+            ];
+            for (push_of, reason) in keep_outs {
+                let start = spot.target;
+                for _ in 0..CLEAR_ROUNDS {
+                    let push = push_of(self, side, &arm, spot.target);
+                    if push == Vec3::ZERO {
+                        break;
+                    }
+                    spot.target += push;
+                    (swivel_offset, arm) = solve(spot.target);
                 }
-                spot.target += push;
-                (swivel_offset, arm) = solve(spot.target);
+                report_move(
+                    warnings,
+                    (move_kind(body_contact), body_contact),
+                    (side, &spot.label),
+                    spot.target.distance(start),
+                    reason,
+                );
             }
-            report_move(
-                warnings,
-                (move_kind(body_contact), body_contact),
-                (side, &spot.label),
-                spot.target.distance(start),
-                "out from the body: turned as notated, the wrist would be inside the torso",
-            );
-            let start = spot.target;
-            for _ in 0..CLEAR_ROUNDS {
-                let push = self.head_push(side, &arm, spot.target);
-                if push == Vec3::ZERO {
-                    break;
-                }
-                spot.target += push;
-                (swivel_offset, arm) = solve(spot.target);
-            }
-            report_move(
-                warnings,
-                (move_kind(body_contact), body_contact),
-                (side, &spot.label),
-                spot.target.distance(start),
-                "out from the head: turned as notated, the hand would be inside the head or neck",
-            );
         }
         if movable
             && arm.constraints_violated
@@ -644,6 +641,10 @@ impl Placer {
         zone.push_out(&hand, zone.outward_at(place), 0.0)
     }
 }
+
+/// How far a place must move (m, world) to take the solved arm's hand out of one keep-out
+/// zone; zero when it is out.
+type ClearPush = fn(&Placer, Side, &ArmPose, Vec3) -> Vec3;
 
 /// A hand turned further than this from the notated rotation is reported (radians): 22.5°,
 /// half of HamNoSys's 45° orientation step (`avatars-animation.md` §5 item 6), where the hand
