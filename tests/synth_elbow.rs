@@ -184,3 +184,40 @@ fn an_elbow_is_not_tucked_in_front_of_the_chest_under_a_hand_at_its_side() {
         }
     }
 }
+
+/// NGT KAPPER's scissors move in over the top of the head to its back. The straight way
+/// from there down to rest passes 8 cm from the right shoulder at its height, nearer than
+/// the wrist can come with the elbow within its range: the arm, folded past its limits,
+/// dropped behind the back (the elbow 29 cm behind the shoulder, the shoulder 107° past its
+/// range). The way bows forward round the shoulder instead: the elbow stays in front of
+/// the back and the shoulder within its range on both avatars.
+#[test]
+fn an_arm_coming_down_from_behind_the_head_comes_round_in_front_of_the_shoulder() {
+    use signloom::metrics::report;
+    let sign = ngt("KAPPER").remove(0);
+    for avatar in avatars() {
+        let animation = performed(&avatar, &sign);
+        let measured = report(&animation, &avatar).expect("a signing avatar");
+        let shoulder = measured
+            .limits
+            .iter()
+            .filter(|l| l.joint_name == "r_shoulder")
+            .map(|l| l.peak.summary.max.to_degrees())
+            .fold(0.0, f32::max);
+        assert!(
+            shoulder < 2.0,
+            "{}: r_shoulder {shoulder:.1}° past its range",
+            avatar.name
+        );
+        let [s, e] = ["r_shoulder", "r_elbow"].map(|name| joint(&avatar, name));
+        let behind = arm_frames(&avatar, &animation, |world| {
+            let [s, e] = [s, e].map(|j| world.point(j, Vec3::ZERO));
+            usize::from(s.z - e.z > 0.15)
+        });
+        assert_eq!(
+            behind, 0,
+            "{}: frames with the elbow 15 cm behind the shoulder",
+            avatar.name
+        );
+    }
+}

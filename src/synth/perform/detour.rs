@@ -6,6 +6,10 @@
 //! by `detour · sin(πs)` at progress `s` (zero at both ends, so the notated postures are
 //! unchanged and the bow starts and ends with the min-jerk's zero speed).
 //!
+//! A transition must also keep out of the ball round its own shoulder that the wrist
+//! cannot enter with the elbow within its range ([`ShoulderReach`]); where it passes
+//! through, it bows forward, round the front of the shoulder.
+//!
 //! The keep-out zone is the IK's own torso capsule (`synth::rig::arm_environment`) grown by
 //! the forearm's radius at the wrist and the IK clearance: outside it the forearm's wrist end
 //! clears the torso proxy the metrics check (`metrics::body`). The part of an intrusion that the end
@@ -16,6 +20,7 @@ use std::f32::consts::PI;
 use glam::Vec3;
 
 use crate::metrics::{Capsule, closest_points_on_segments};
+use crate::synth::arm::ArmLengths;
 
 /// Samples along a transition checked against the keep-out zone: every 5% of the way, a few
 /// millimetres apart on the longest (0.6 m) transitions.
@@ -131,6 +136,64 @@ impl KeepOut {
     }
 }
 
+/// The ball round a shoulder that its wrist cannot enter: the elbow would have to bend past
+/// its range. A straight transition from behind the head down to rest passes through it
+/// (NGT KAPPER: 8 cm from the shoulder at its height), and the arm, folded past its limits,
+/// dropped behind the back; people bring the hand forward round the shoulder, so such a
+/// transition bows forward until it clears the ball, beyond what its ends already enter.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct ShoulderReach {
+    centre: Vec3,
+    radius: f32,
+}
+
+impl ShoulderReach {
+    /// The ball round the shoulder joint at `shoulder` of an arm of `lengths` whose elbow
+    /// bends at most `flexion` (radians): the wrist's least distance from the shoulder.
+    pub fn new(shoulder: Vec3, lengths: ArmLengths, flexion: f32) -> ShoulderReach {
+        let (upper, fore) = (lengths.upper_arm, lengths.forearm);
+        let closest = (upper * upper + fore * fore + 2.0 * upper * fore * flexion.cos()).sqrt();
+        ShoulderReach {
+            centre: shoulder,
+            radius: closest,
+        }
+    }
+
+    /// How far `point` lies inside the ball (m; 0 outside).
+    fn depth(&self, point: Vec3) -> f32 {
+        (self.radius - point.distance(self.centre)).max(0.0)
+    }
+
+    /// The forward bow (peak, reached half-way) that keeps the wrist path from `from` to
+    /// `to`, already bowed by `bow`, out of the ball beyond what its ends enter; zero when it
+    /// is clear.
+    pub fn detour(&self, from: Vec3, to: Vec3, bow: Vec3) -> Vec3 {
+        if !from.is_finite() || !to.is_finite() || !bow.is_finite() {
+            return Vec3::ZERO;
+        }
+        let (start_in, end_in) = (self.depth(from), self.depth(to));
+        let needed = (1..SAMPLES)
+            .map(|i| i as f32 / SAMPLES as f32)
+            .map(|s| {
+                let radius = self.radius - (start_in + (end_in - start_in) * s);
+                let away = from.lerp(to, s) + bow * bulge(s) - self.centre;
+                // Least a ≥ 0 with |away + a·bulge·F| ≥ radius.
+                let along = away.dot(FORWARD);
+                let clear = along * along - away.length_squared() + radius * radius;
+                if away.length() >= radius || clear < 0.0 {
+                    0.0
+                } else {
+                    (clear.sqrt() - along) / bulge(s)
+                }
+            })
+            .fold(0.0f32, f32::max);
+        if needed <= NEGLIGIBLE {
+            return Vec3::ZERO;
+        }
+        FORWARD * needed.min(MAX_DETOUR)
+    }
+}
+
 /// The bow's shape along the way: 0 at both ends, 1 half-way.
 pub fn bulge(s: f32) -> f32 {
     (PI * s.clamp(0.0, 1.0)).sin()
@@ -186,5 +249,37 @@ mod tests {
         let into = keep_out.detour(Vec3::new(0.0, 1.25, 0.4), Vec3::new(0.0, 1.25, 0.15));
         assert_eq!(into, Vec3::ZERO);
         assert_eq!(keep_out.detour(Vec3::NAN, Vec3::ZERO), Vec3::ZERO);
+    }
+
+    #[test]
+    fn a_path_past_the_shoulder_bows_forward_round_its_reach() {
+        let lengths = ArmLengths {
+            upper_arm: 0.30,
+            forearm: 0.27,
+        };
+        let shoulder = Vec3::new(-0.19, 1.44, -0.03);
+        let straight = ShoulderReach::new(shoulder, lengths, 0.0);
+        assert!(
+            (straight.radius - 0.57).abs() < 1e-5,
+            "a straight arm reaches its length"
+        );
+        let reach = ShoulderReach::new(shoulder, lengths, 150f32.to_radians());
+        assert!((reach.radius - 0.151).abs() < 1e-3, "{}", reach.radius);
+        // From behind the head down to rest: the straight way passes 8 cm from the shoulder.
+        let (from, to) = (Vec3::new(-0.08, 1.68, -0.09), Vec3::new(-0.2, 0.9, 0.06));
+        let bow = reach.detour(from, to, Vec3::ZERO);
+        assert!(bow.x == 0.0 && bow.y == 0.0 && bow.z > 0.05, "{bow}");
+        for i in 1..SAMPLES {
+            let s = i as f32 / SAMPLES as f32;
+            let point = from.lerp(to, s) + bow * bulge(s);
+            assert!(reach.depth(point) < 1e-3, "{s}: {point} inside");
+        }
+        // In front of the chest, far from the shoulder: straight.
+        let clear = reach.detour(
+            Vec3::new(-0.2, 0.9, 0.06),
+            Vec3::new(0.0, 1.25, 0.35),
+            Vec3::ZERO,
+        );
+        assert_eq!(clear, Vec3::ZERO);
     }
 }

@@ -9,7 +9,7 @@ use super::ambient::Ambient;
 use super::channels::{ChannelDynamics, HandChannels};
 use super::clearance::{HandClearance, Zones};
 use super::continuity::ArmContinuity;
-use super::detour::KeepOut;
+use super::detour::{KeepOut, ShoulderReach};
 use super::feedforward::fed_reference;
 use super::goal::PostureSource;
 use super::hand_point::HandChain;
@@ -24,6 +24,7 @@ use crate::metrics::Capsule;
 use crate::metrics::body::forearm_wrist_radius;
 use crate::synth::Side;
 use crate::synth::animation::{Animation, SynthWarning, TargetMark, WarningKind};
+use crate::synth::arm::limits::ELBOW_FLEXION;
 use crate::synth::arm::{ArmEnvironment, ArmPose, ArmRig};
 use crate::synth::head_zone::HeadZone;
 use crate::synth::place::Placer;
@@ -162,6 +163,10 @@ impl Performer {
             rest: [self.hands[0].rest, self.hands[1].rest],
             sizes: self.sizes,
             keep_out: [0, 1].map(|k| self.keep_out(k)),
+            shoulders: [0, 1].map(|k| {
+                let rig = &self.hands[k].rig;
+                ShoulderReach::new(rig.shoulder, rig.lengths, ELBOW_FLEXION.max)
+            }),
         };
         build_score(&context, source, signs, options)
     }

@@ -5,7 +5,7 @@
 use glam::{Quat, Vec3};
 
 use super::course::Course;
-use super::detour::{KeepOut, bulge};
+use super::detour::{KeepOut, ShoulderReach, bulge};
 use super::goal::{HandGoal, HandPart, PinnedPart, PlaceGoal};
 use super::hand_point::HandChain;
 use super::reference::HandRef;
@@ -94,13 +94,18 @@ pub struct Resolver<'a> {
     /// Where this hand's wrist keeps out of on its way between postures, when the avatar
     /// has a torso.
     pub keep_out: Option<KeepOut>,
+    /// The ball round this hand's shoulder its wrist cannot enter.
+    pub shoulder: ShoulderReach,
 }
 
 impl Resolver<'_> {
-    /// The bow of a straight wrist move from `from` to `to` around the body.
+    /// The bow of a straight wrist move from `from` to `to` around the body, then round
+    /// the shoulder's reach.
     fn detour(&self, from: Vec3, to: Vec3) -> Vec3 {
-        self.keep_out
-            .map_or(Vec3::ZERO, |keep_out| keep_out.detour(from, to))
+        let torso = self
+            .keep_out
+            .map_or(Vec3::ZERO, |keep_out| keep_out.detour(from, to));
+        torso + self.shoulder.detour(from, to, torso)
     }
 
     /// Resolve `track` from the reference `start`.

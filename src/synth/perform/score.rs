@@ -5,7 +5,7 @@
 
 use glam::Vec3;
 
-use super::detour::KeepOut;
+use super::detour::{KeepOut, ShoulderReach};
 use super::goal::{HandGoal, HandNow, PostureGoals, PostureSource};
 use super::hand_point::HandChain;
 use super::options::{PerformOptions, SignInput};
@@ -73,6 +73,8 @@ pub struct ScoreContext<'a> {
     pub sizes: Sizes,
     /// Where each wrist keeps out of between postures, left then right.
     pub keep_out: [Option<KeepOut>; 2],
+    /// The balls round the shoulders their wrists cannot enter, left then right.
+    pub shoulders: [ShoulderReach; 2],
 }
 
 /// Lay out `signs`.
@@ -133,6 +135,7 @@ impl Builder<'_, '_> {
             chain: self.context.chains[index(side)],
             side,
             keep_out: self.context.keep_out[index(side)],
+            shoulder: self.context.shoulders[index(side)],
         }
     }
 
