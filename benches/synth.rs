@@ -111,28 +111,39 @@ fn bench(c: &mut Criterion) {
     });
 }
 
-/// The performer on a typical sign, from HamNoSys text to frames, with a `Performer` kept
-/// between runs as the editor keeps it (its placer's handshape cache warm); and sampling the
-/// animation between frames, as the preview does every display frame.
+/// The performer on a typical sign and on a sign at the face, from HamNoSys text to frames,
+/// with a `Performer` kept between runs as the editor keeps it (its placer's handshape cache
+/// warm); and sampling the animation between frames, as the preview does every display frame.
 fn bench_perform(c: &mut Criterion) {
     let avatar = default_avatar();
     // Flat hand, fingers up and out, palm down, at the chest, moving out: a typical sign
     // (hearai's median is 14 symbols; this one adds a repetition).
     let text =
         from_names("hamflathand,hamextfingeruo,hampalmd,hamchest,hammoveo,hamrepeatfromstart").text;
+    // An index finger up at the nose moving down past the mouth and chin: every frame near
+    // the head, so the hand's keep-out of the head's solids is measured, not its early out.
+    let at_face = from_names("hamfinger2,hamextfingeru,hampalml,hamnose,hamtouch,hammoved").text;
     let options = PerformOptions::default();
     let mut performer = Performer::new(&avatar).expect("the built-in avatar performs");
-    c.bench_function(
-        "perform typical sign (parse → lower → animate at 30 fps)",
-        |b| {
+    for (name, text) in [
+        (
+            "perform typical sign (parse → lower → animate at 30 fps)",
+            &text,
+        ),
+        (
+            "perform a sign at the face (head keep-out, 30 fps)",
+            &at_face,
+        ),
+    ] {
+        c.bench_function(name, |b| {
             b.iter(|| {
-                let parsed = parse(black_box(&text));
+                let parsed = parse(black_box(text));
                 let (spec, _, spans) = lower_parsed_located("SIGN", &parsed);
                 let input = [SignInput { spec, spans }];
                 black_box(performer.perform(&input, &options))
             })
-        },
-    );
+        });
+    }
     let parsed = parse(&text);
     let (spec, _, spans) = lower_parsed_located("SIGN", &parsed);
     let animation = performer.perform(&[SignInput { spec, spans }], &options);
