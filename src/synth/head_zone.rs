@@ -15,6 +15,7 @@ use crate::avatar::{Avatar, Shape, Side};
 use crate::metrics::Capsule;
 use crate::metrics::body::{HEAD_PARTS, HandAxis};
 use crate::metrics::capsule::closest_point_on_segment;
+use crate::synth::arm::ArmPose;
 use crate::synth::rig::RigError;
 
 /// Rounds of "move out by what is still too deep" in [`HeadZone::push_out`]: the first move
@@ -31,6 +32,16 @@ pub struct HandAt {
     pub wrist: Vec3,
     /// The hand's world rotation from rest.
     pub rotation: Quat,
+}
+
+impl HandAt {
+    /// Where a solved arm holds its hand.
+    pub fn of(arm: &ArmPose) -> HandAt {
+        HandAt {
+            wrist: arm.wrist,
+            rotation: arm.hand_rotation,
+        }
+    }
 }
 
 /// The head's solids and one hand's proxy.

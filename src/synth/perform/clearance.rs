@@ -267,10 +267,7 @@ impl HandClearance {
                     hand_rotation: target.reference.rotation,
                     swivel_offset: target.reference.swivel_offset,
                 });
-                HandAt {
-                    wrist: arm.wrist,
-                    rotation: arm.hand_rotation,
-                }
+                HandAt::of(&arm)
             })
         };
         // How deep the wrist is planned there or the solve puts it; not solved where no wrist
@@ -338,11 +335,9 @@ impl HandClearance {
     /// The move that takes the hand of the solved `arm` out of the zones at `t`, its wrist
     /// out of the torso's and the neck's, the hand out of the head (zero when it is out).
     pub fn push_arm(&self, t: f32, arm: &ArmPose) -> Vec3 {
-        let hand = HandAt {
-            wrist: arm.wrist,
-            rotation: arm.hand_rotation,
-        };
-        self.wrist.push(t, &arm.wrist) + self.neck.push(t, &arm.wrist) + self.head.push(t, &hand)
+        self.wrist.push(t, &arm.wrist)
+            + self.neck.push(t, &arm.wrist)
+            + self.head.push(t, &HandAt::of(arm))
     }
 }
 

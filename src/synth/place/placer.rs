@@ -634,11 +634,7 @@ impl Placer {
         let Some(zone) = &self.limb(side).head else {
             return Vec3::ZERO;
         };
-        let hand = HandAt {
-            wrist: arm.wrist,
-            rotation: arm.hand_rotation,
-        };
-        zone.push_out(&hand, zone.outward_at(place), 0.0)
+        zone.push_out(&HandAt::of(arm), zone.outward_at(place), 0.0)
     }
 }
 
