@@ -36,6 +36,53 @@ fn miss_at_marks(avatar: &Avatar, animation: &Animation) -> Vec<(String, f32)> {
 }
 
 #[test]
+fn the_idle_hand_of_a_one_handed_sign_is_fed_its_rest_exactly() {
+    use signloom::synth::perform::channels::ChannelDynamics;
+    use signloom::synth::perform::feedforward::fed_reference;
+    // Its timeline is glides from rest to rest; differencing five samples of them fed the
+    // channels a micrometre jitter, now the still stretches are read as they are. The moving
+    // hand's holds are fed their place, exactly, as well.
+    for avatar in avatars() {
+        let performer = Performer::new(&avatar).unwrap();
+        let mut placer = Placer::new(&avatar, Side::Right).unwrap();
+        let mut source = PlacerSource {
+            placer: &mut placer,
+            avatar: &avatar,
+            previous: None,
+        };
+        let score = performer.score(&mut source, &[hamnosys(MOVE_OUT)], &still());
+        let dynamics = ChannelDynamics::new(1.0 / 30.0);
+        let idle = score.hand(Side::Left);
+        assert!(
+            !idle.segments.is_empty(),
+            "the idle hand has its own timeline"
+        );
+        let frames = (score.duration() * 30.0) as usize + 1;
+        for frame in 0..frames {
+            let t = frame as f32 / 30.0;
+            let fed = fed_reference(idle, t, dynamics.lead, dynamics.omega);
+            assert_eq!(fed, idle.rest, "{}: at {t:.3} s", avatar.name);
+        }
+        let moving = score.hand(Side::Right);
+        let holds: Vec<_> = moving
+            .segments
+            .iter()
+            .filter(|s| s.node.is_still())
+            .collect();
+        assert!(
+            !holds.is_empty(),
+            "{}: the sign holds somewhere",
+            avatar.name
+        );
+        for hold in holds.iter().filter(|s| s.length > 0.1) {
+            let t = hold.start + 0.5 * hold.length - dynamics.lead;
+            let fed = fed_reference(moving, t, dynamics.lead, dynamics.omega);
+            assert_eq!(fed, hold.node.start, "{}: at {t:.3} s", avatar.name);
+        }
+    }
+}
+
+#[test]
 fn touching_the_nose_puts_the_hand_part_on_it_at_the_target_moment_on_both_avatars() {
     for avatar in avatars() {
         let animation = perform(&avatar, &[hamnosys(TOUCH_NOSE)], &still());

@@ -31,6 +31,10 @@ pub const MAX_ANGLE_CORRECTION: f32 = 0.1;
 pub fn fed_reference(timeline: &HandTimeline, t: f32, lead: f32, omega: f32) -> HandRef {
     let at = t + lead;
     let h = DIFFERENCE_STEP;
+    // A hand holding still needs no correction: one read instead of five samples.
+    if let Some(still) = timeline.still_over(at - 2.0 * h, at + 2.0 * h) {
+        return still;
+    }
     let samples: [HandRef; 5] = std::array::from_fn(|k| timeline.eval(at + (k as f32 - 2.0) * h));
     let centre = samples[2];
     let (a2, a3) = (1.0 / (omega * omega), 2.0 / (3.0 * omega * omega * omega));

@@ -8,6 +8,7 @@ use super::course::Course;
 use super::detour::{KeepOut, ShoulderReach, bulge};
 use super::goal::{HandGoal, HandPart, PinnedPart, PlaceGoal};
 use super::hand_point::HandChain;
+use super::path::Path;
 use super::reference::HandRef;
 use super::shape::ShapeVector;
 use super::timing::{HANDSHAPE_LEAD, REPEAT_FACTOR, RETURN_FACTOR, transition};
@@ -373,6 +374,22 @@ impl Resolver<'_> {
 }
 
 impl Node {
+    /// Whether every sample of the node is its start: a hold, or a glide to where the hand
+    /// already is (the idle hand of a one-handed sign is a chain of these). The feed-forward
+    /// reads such a stretch once instead of differencing five samples of it.
+    pub fn is_still(&self) -> bool {
+        self.start == self.end
+            && match &self.kind {
+                NodeKind::Stroke(stroke) => {
+                    matches!(stroke.path, Path::Still)
+                        && stroke.wrist.is_none()
+                        && stroke.finger_play.is_none()
+                }
+                NodeKind::Glide { detour } => detour == &Vec3::ZERO,
+                _ => false,
+            }
+    }
+
     /// The reference at local time `t` (clamped to the node).
     pub fn eval(&self, t: f32, side: Side) -> HandRef {
         let t = if t.is_nan() {

@@ -38,6 +38,23 @@ impl HandTimeline {
         }
     }
 
+    /// The reference throughout `from..=to` when the hand holds still over all of it: in
+    /// the rest before the first segment or in still segments (`Node::is_still`) that all
+    /// hold the same reference; `None` otherwise.
+    pub fn still_over(&self, from: f32, to: f32) -> Option<HandRef> {
+        let first = self.segments.partition_point(|s| s.start <= from);
+        let last = self.segments.partition_point(|s| s.start <= to);
+        let mut held = (first == 0).then_some(self.rest);
+        for segment in &self.segments[first.saturating_sub(1)..last] {
+            let node = &segment.node;
+            if !node.is_still() || held.is_some_and(|reference| reference != node.start) {
+                return None;
+            }
+            held = Some(node.start);
+        }
+        held
+    }
+
     /// When the last segment ends (s).
     pub fn end_time(&self) -> f32 {
         self.segments.last().map_or(0.0, |s| s.start + s.length)
