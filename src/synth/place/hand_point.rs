@@ -267,14 +267,27 @@ pub fn place_hand_point_from(
     // point and turns the hand closest to the wanted rotation is refined.
     let reached = untwisted(&first).conjugate() * first.hand_rotation;
     let twist_only = rig.hand_rest.twist(first.pronation);
+    // Nothing is better than a placement that reaches within the margin with the hand
+    // within the margin of the wanted rotation (`better`'s costs are never negative), so
+    // the search ends there; exactly the placement the whole search would choose.
+    let unbeatable = |arm: &ArmPose| {
+        miss(arm) <= REACH_MARGIN
+            && arm.orientation_error + elbow_cost(rig, arm) <= ORIENTATION_MARGIN
+    };
     let mut best = first;
     for held in [reached, twist_only, Quat::IDENTITY] {
+        if unbeatable(&best) {
+            return best;
+        }
         let arm = place(held, &first);
         if better(&arm, &best) {
             best = arm;
         }
     }
     for _ in 0..HELD_ROTATION_ROUNDS {
+        if unbeatable(&best) {
+            break;
+        }
         let forearm = untwisted(&best);
         let reachable = split_hand_rotation(forearm, hand_rotation, &rig.hand_rest).achieved;
         let arm = place(forearm.conjugate() * reachable, &best);
