@@ -128,8 +128,14 @@ fn violation(
         // it made every elbow infeasible for a hand before the eyes, and the least-bad one
         // was raised over the head (NGT MAXIMA).
         let wanted = limits.forearm_radius + limits.clearance;
-        let allowed = wanted.min(head.segment_distance(wrist, wrist));
-        v += (allowed - head.segment_distance(elbow, wrist)).max(0.0);
+        // Every point of the forearm lies within half its length of its middle, so a
+        // middle that far from the head plus the gap wanted is clear (the usual case: the
+        // hand below the face), and the two segment distances are not needed.
+        let clear = head.point_distance(fore_mid) - 0.5 * elbow.distance(wrist) >= wanted;
+        if !clear {
+            let allowed = wanted.min(head.segment_distance(wrist, wrist));
+            v += (allowed - head.segment_distance(elbow, wrist)).max(0.0);
+        }
         if v >= bound {
             return v;
         }
