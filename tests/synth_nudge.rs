@@ -42,3 +42,41 @@ fn a_hand_beside_the_shoulder_is_turned_as_notated() {
         }
     }
 }
+
+/// A pair of hands meeting in front of the body is moved as one (docs/synthesis.md §7,
+/// "Pairs nudged"): NGT PAPRIKA (the right wrist on the left one, tapped) and
+/// KLETSEN-AM{SPREKEN} (the right pinky side close at the left hand) had a hand 22–28° off
+/// at every target before (PAPRIKA's left 22–24°, KLETSEN's right 26–28°); a few
+/// centimetres off, both hands are turned within the tolerance at every target, on both
+/// avatars, and the hands still meet as notated.
+#[test]
+fn a_pair_of_hands_is_moved_as_one_to_where_both_turn_as_notated() {
+    for gloss in ["PAPRIKA", "KLETSEN-AM{SPREKEN}"] {
+        let sign = ngt(gloss).remove(0);
+        for avatar in avatars() {
+            let animation = performed(&avatar, &sign);
+            let metrics = report(&animation, &avatar).expect("metrics");
+            assert!(metrics.targets.len() >= 2, "{gloss}: both hands' targets");
+            for target in &metrics.targets {
+                let context = format!("{gloss} on {}: {}", avatar.name, target.label);
+                let contact = target.contact.as_ref().expect("a contact is notated");
+                assert!(
+                    contact.miss <= 1e-3,
+                    "{context}: the contact is missed by {:.1} mm",
+                    contact.miss * 1e3
+                );
+                for (what, error) in [
+                    ("palm", target.palm_error),
+                    ("fingers", target.finger_error),
+                ] {
+                    let error = error.expect("an orientation is notated");
+                    assert!(
+                        error <= ORIENTATION_TOLERANCE,
+                        "{context}: {what} {:.0}° off",
+                        error.to_degrees()
+                    );
+                }
+            }
+        }
+    }
+}

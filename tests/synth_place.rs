@@ -330,9 +330,12 @@ fn a_constellation_brings_the_named_parts_of_both_hands_together_in_front_of_the
             )
             .unwrap()
             .position;
+        // At the chest's neutral point, or within the box a pair may be nudged over for the
+        // hands' turn (docs/synthesis.md §7): 4 cm up or down and sideways, 2 cm in depth.
+        let off = right - chest;
         assert!(
-            right.distance(chest) < 0.01,
-            "{}: meeting at {right}",
+            off.x.abs() <= 0.04 + 1e-3 && off.y.abs() <= 0.04 + 1e-3 && off.z.abs() <= 0.02 + 1e-3,
+            "{}: meeting at {right}, {off} from the chest's point",
             avatar.name
         );
     }

@@ -15,13 +15,14 @@ use glam::{Quat, Vec3};
 use super::hand_point::{PointRequest, place_hand_point_from};
 use super::placements::Key;
 use super::placer::Placer;
-use crate::synth::arm::ArmPose;
+use super::state::HandState;
 use crate::synth::arm::solve::REACH_TOLERANCE;
+use crate::synth::arm::{ArmPose, BodyAxes};
 use crate::synth::side::Side;
 
 /// A hand turned no further than this from the notated rotation stays where it is (radians):
 /// 10°, below which a viewer does not see the difference.
-const NUDGE_FROM: f32 = 10.0_f32.to_radians();
+pub(super) const NUDGE_FROM: f32 = 10.0_f32.to_radians();
 /// Move along each body axis (m): up, down and sideways 4 cm, in depth 2 cm, each
 /// under a third of the step to the neighbouring grid point (heights ≈ 15 cm apart on the
 /// default body, columns ≈ 20 cm, depths 8–11 cm).
@@ -30,12 +31,13 @@ const NUDGE_SIDEWAYS: f32 = 0.04;
 const NUDGE_DEPTH: f32 = 0.02;
 /// Orientation error a metre of move is worth (rad/m): 4, i.e. moving 4 cm must turn the
 /// hand 9° closer.
-const NUDGE_COST: f32 = 4.0;
+pub(super) const NUDGE_COST: f32 = 4.0;
 /// A nudge is kept only when it turns the hand at least this much closer (radians): 5°.
-const NUDGE_GAIN: f32 = 5.0_f32.to_radians();
-/// How much deeper than before the forearm may run into the torso at a nudged place (m):
-/// 1 mm, so that a nudge never buys the turn with a forearm in the chest.
-const FOREARM_SLACK: f32 = 0.001;
+pub(super) const NUDGE_GAIN: f32 = 5.0_f32.to_radians();
+/// How much deeper than before the forearm may run into the torso, or the hand into the
+/// head, at a nudged place (m): 1 mm, so that a nudge never buys the turn with a forearm in
+/// the chest or a hand in the face.
+const BODY_SLACK: f32 = 0.001;
 
 /// A nudge: the move and the placement there.
 pub(super) type Nudge = (Vec3, (f32, ArmPose));
@@ -81,23 +83,12 @@ impl Placer {
             Side::Right => -body.left,
             Side::Left => body.left,
         };
-        // The body axes with the furthest move along each; mirrored hands search in mirrored
-        // order, so symmetric signs stay symmetric.
-        let axes = [
-            (body.up, NUDGE_UP),
-            (body.forward, NUDGE_DEPTH),
-            (outward, NUDGE_SIDEWAYS),
-        ];
+        let axes = nudge_axes(&body, outward);
         let rig = &self.limb(side).rig;
-        let forearm_depth = |arm: &ArmPose| {
-            self.environment.torso.map_or(0.0, |torso| {
-                (rig.forearm_radius - torso.segment_distance(arm.elbow, arm.wrist)).max(0.0)
-            })
-        };
         let acceptable = |arm: &ArmPose, at: Vec3| {
             (arm.wrist + arm.hand_rotation * hand_point).distance(at) <= REACH_TOLERANCE
                 && self.wrist_push(side, arm.wrist, at) == Vec3::ZERO
-                && forearm_depth(arm) <= forearm_depth(&placed.1) + FOREARM_SLACK
+                && self.body_depth(side, arm) <= self.body_depth(side, &placed.1) + BODY_SLACK
                 && (placed.1.constraints_violated || !arm.constraints_violated)
         };
         let cost =
@@ -116,33 +107,13 @@ impl Placer {
                 place_hand_point_from(rig, &self.environment, &request, None),
             )
         };
-        // Coordinate descent over the box's corners, edge midpoints and face centres: each
-        // round sets one axis to either end of its range, from the best place so far.
-        let mut best = (Vec3::ZERO, placed);
-        let mut best_cost = cost(Vec3::ZERO, &placed.1);
-        for _ in 0..axes.len() {
-            let centre = best.0;
-            let mut improved = false;
-            for (axis, extent) in axes {
-                for end in [extent, -extent] {
-                    let offset = centre + axis * (end - centre.dot(axis));
-                    if offset == centre {
-                        continue;
-                    }
-                    let candidate = quick(target + offset);
-                    if !acceptable(&candidate.1, target + offset) {
-                        continue;
-                    }
-                    let candidate_cost = cost(offset, &candidate.1);
-                    if candidate_cost < best_cost {
-                        (best, best_cost, improved) = ((offset, candidate), candidate_cost, true);
-                    }
-                }
-            }
-            if !improved {
-                break;
-            }
-        }
+        let (offset, _, candidate) =
+            descend_box(&axes, (cost(Vec3::ZERO, &placed.1), placed), |offset| {
+                let candidate = quick(target + offset);
+                acceptable(&candidate.1, target + offset)
+                    .then(|| (cost(offset, &candidate.1), candidate))
+            });
+        let mut best = (offset, candidate);
         if best.0 == Vec3::ZERO {
             return None;
         }
@@ -153,6 +124,134 @@ impl Placer {
         let gain = error - best.1.1.orientation_error;
         (best.0 != Vec3::ZERO && gain >= NUDGE_GAIN).then_some(best)
     }
+}
+
+impl Placer {
+    /// Moves of a pair of hands, `first` and `second` (placed on it), that may turn both
+    /// clearly closer to their notated rotations, best first: the single hand's box
+    /// searched with each hand solved quickly at its moved target (its own elbow offset, one
+    /// placement; moving the first hand moves the part the second is placed on by as much),
+    /// and the [`PAIR_CANDIDATES`] cheapest moves that gain by that measure kept. The quick
+    /// solve misjudges a moved hand whose elbow would swivel elsewhere there, so the caller
+    /// places each again in full and keeps the best that still gains (`resolve.rs`). Empty
+    /// when the two are within [`NUDGE_FROM`] together. Kept for the next time the same pair
+    /// is asked.
+    pub(super) fn pair_nudges(&self, first: &HandState, second: &HandState) -> PairMoves {
+        let key =
+            |hand: &HandState| Key::new(hand.side, hand.hand_point, hand.target, hand.rotation);
+        self.pair_nudges
+            .borrow_mut()
+            .get_or_insert_with((key(first), key(second)), || {
+                self.search_pair_nudges(first, second)
+            })
+    }
+
+    /// [`Placer::pair_nudges`]'s search.
+    fn search_pair_nudges(&self, first: &HandState, second: &HandState) -> PairMoves {
+        let mut moves = [None; PAIR_CANDIDATES];
+        let before = first.arm.orientation_error + second.arm.orientation_error;
+        if before.is_nan() || before <= NUDGE_FROM {
+            return moves;
+        }
+        let quick = |hand: &HandState, offset: Vec3| {
+            let at = hand.target + offset;
+            let request = PointRequest {
+                hand_point: hand.hand_point,
+                target: at,
+                hand_rotation: hand.rotation,
+                swivel_offset: hand.swivel_offset,
+            };
+            let rig = &self.limb(hand.side).rig;
+            let arm = place_hand_point_from(rig, &self.environment, &request, None);
+            self.keeps_clear(hand, &arm, at)
+                .then_some(arm.orientation_error)
+        };
+        let body = self.limb(first.side).rig.body;
+        let axes = nudge_axes(&body, body.outward(first.side));
+        let mut gaining = Vec::new();
+        descend_box(&axes, (before, ()), |offset| {
+            let turned = quick(first, offset)? + quick(second, offset)?;
+            if before - turned >= NUDGE_GAIN && gaining.iter().all(|&(_, o)| o != offset) {
+                gaining.push((turned + NUDGE_COST * offset.length(), offset));
+            }
+            Some((turned + NUDGE_COST * offset.length(), ()))
+        });
+        gaining.sort_by(|a, b| a.0.total_cmp(&b.0));
+        for (slot, (_, offset)) in moves.iter_mut().zip(gaining) {
+            *slot = Some(offset);
+        }
+        moves
+    }
+}
+
+impl Placer {
+    /// Whether `arm`, holding `hand`'s part at `at` (a pair's hand moved), is no worse for
+    /// the body than the hand's own arm: it reaches as well (within the tolerance), its
+    /// wrist is out of the torso, it runs no deeper into the body, and it breaks no
+    /// constraint the hand's own arm kept.
+    pub(super) fn keeps_clear(&self, hand: &HandState, arm: &ArmPose, at: Vec3) -> bool {
+        let miss = |arm: &ArmPose, at: Vec3| {
+            (arm.wrist + arm.hand_rotation * hand.hand_point).distance(at)
+        };
+        miss(arm, at) <= REACH_TOLERANCE.max(miss(&hand.arm, hand.target))
+            && self.wrist_push(hand.side, arm.wrist, at) == Vec3::ZERO
+            && self.body_depth(hand.side, arm) <= self.body_depth(hand.side, &hand.arm) + BODY_SLACK
+            && (hand.arm.constraints_violated || !arm.constraints_violated)
+    }
+}
+
+/// How many of a pair's cheapest moves by the quick solve are placed again in full: 3. Over
+/// NGT (metrics, 60 fps) orientation-missed went 1,159 → 1,091 signs with the quick search's
+/// best alone, → 1,055 with these three, → 1,048 with every candidate placed in full, which
+/// made placing a new two-handed posture ten times dearer (2.96 ms against 0.30 ms).
+pub(super) const PAIR_CANDIDATES: usize = 3;
+
+/// A pair's candidate moves, best first.
+pub(super) type PairMoves = [Option<Vec3>; PAIR_CANDIDATES];
+
+/// The axes of a place's box and how far it reaches along each (m): up and down, in depth,
+/// and sideways (`outward` first, so mirrored hands search in mirrored order).
+pub(super) fn nudge_axes(body: &BodyAxes, outward: Vec3) -> [(Vec3, f32); 3] {
+    [
+        (body.up, NUDGE_UP),
+        (body.forward, NUDGE_DEPTH),
+        (outward, NUDGE_SIDEWAYS),
+    ]
+}
+
+/// Coordinate descent over a box's corners, edge midpoints and face centres (`axes`: each
+/// direction and its extent either way): each round sets one axis to either end of its
+/// range, from the best offset so far, until a round improves nothing. `evaluate(offset)`
+/// is a candidate's cost and what it found, `None` when it is not acceptable; `start` is the
+/// zero offset's. The best offset, its cost and what it found.
+pub(super) fn descend_box<T>(
+    axes: &[(Vec3, f32); 3],
+    start: (f32, T),
+    mut evaluate: impl FnMut(Vec3) -> Option<(f32, T)>,
+) -> (Vec3, f32, T) {
+    let (mut best_cost, mut best_found) = start;
+    let mut best = Vec3::ZERO;
+    for _ in 0..axes.len() {
+        let centre = best;
+        let mut improved = false;
+        for &(axis, extent) in axes {
+            for end in [extent, -extent] {
+                let offset = centre + axis * (end - centre.dot(axis));
+                if offset == centre {
+                    continue;
+                }
+                if let Some((cost, found)) = evaluate(offset)
+                    && cost < best_cost
+                {
+                    (best, best_cost, best_found, improved) = (offset, cost, found, true);
+                }
+            }
+        }
+        if !improved {
+            break;
+        }
+    }
+    (best, best_cost, best_found)
 }
 
 #[cfg(test)]

@@ -2,9 +2,9 @@
 //! editor re-performs the whole input on every keystroke, and every posture but the one
 //! being edited is placed exactly as before. A placement (the elbow's wrist-friendly swivel
 //! offset, found by a swivel scan of ~30 arm solves, and the arm it gives) and a place's
-//! nudge for the hand's turn (`nudge.rs`, a dozen more solves) depend only on the arm, its
-//! surroundings (both fixed for a placer) and the request, so a request seen again, bit for
-//! bit, gets the same answer back without the search.
+//! nudge for the hand's turn (`nudge.rs`, a dozen more solves; a pair's, two dozen) depend
+//! only on the arm, its surroundings (both fixed for a placer) and the request, so a request
+//! seen again, bit for bit, gets the same answer back without the search.
 
 use std::collections::VecDeque;
 
@@ -40,13 +40,14 @@ impl Key {
     }
 }
 
-/// Recent answers, oldest first.
+/// Recent answers, oldest first, by a request's key (a [`Key`], or a pair of them for a
+/// pair of hands).
 #[derive(Clone, Debug)]
-pub struct Recent<V> {
-    entries: VecDeque<(Key, V)>,
+pub struct Recent<V, K = Key> {
+    entries: VecDeque<(K, V)>,
 }
 
-impl<V> Default for Recent<V> {
+impl<V, K> Default for Recent<V, K> {
     fn default() -> Self {
         Recent {
             entries: VecDeque::new(),
@@ -54,10 +55,10 @@ impl<V> Default for Recent<V> {
     }
 }
 
-impl<V: Copy> Recent<V> {
+impl<V: Copy, K: PartialEq> Recent<V, K> {
     /// The answer kept for `key`, else `compute`'s, kept for the next time (the oldest
     /// answer goes when the cache is full).
-    pub fn get_or_insert_with(&mut self, key: Key, compute: impl FnOnce() -> V) -> V {
+    pub fn get_or_insert_with(&mut self, key: K, compute: impl FnOnce() -> V) -> V {
         if let Some((_, answer)) = self.entries.iter().find(|(k, _)| *k == key) {
             return *answer;
         }

@@ -7,7 +7,7 @@ use glam::{Quat, Vec3};
 use super::config::{self, Mirror};
 use super::hand_frames::{HandFrames, HandJoints};
 use super::hand_point::{PointRequest, place_hand_point_from, wrist_friendly_offset};
-use super::nudge::Nudge;
+use super::nudge::{Nudge, PairMoves};
 use super::orient::{self, OrientationDefaults};
 use super::parts::HandPart;
 use super::placements::{Key, Recent};
@@ -62,6 +62,8 @@ pub struct Placer {
     placements: RefCell<Recent<(f32, ArmPose)>>,
     /// Recent places' nudges for the hand's turn (`nudge.rs`), the same way.
     pub(super) nudges: RefCell<Recent<Option<Nudge>>>,
+    /// Recent pairs' nudges (`nudge.rs`), by both hands' requests.
+    pub(super) pair_nudges: RefCell<Recent<PairMoves, (Key, Key)>>,
     pub(super) names: Vec<(String, NamedPlace)>,
 }
 
@@ -118,6 +120,7 @@ impl Placer {
             shapes: ShapeCache::default(),
             placements: RefCell::default(),
             nudges: RefCell::default(),
+            pair_nudges: RefCell::default(),
             names: Vec::new(),
         })
     }
@@ -624,6 +627,21 @@ impl Placer {
         zone.exit_along(wrist, out)
     }
 
+    /// How deep the `side` arm runs into the body (m): its forearm (by its radius, elbow to
+    /// wrist) into the torso or its hand into the head, the deeper. What a place's nudge
+    /// must not deepen (`nudge.rs`).
+    pub(super) fn body_depth(&self, side: Side, arm: &ArmPose) -> f32 {
+        let limb = self.limb(side);
+        let forearm = self.environment.torso.map_or(0.0, |torso| {
+            (limb.rig.forearm_radius - torso.segment_distance(arm.elbow, arm.wrist)).max(0.0)
+        });
+        let hand = limb
+            .head
+            .as_ref()
+            .map_or(0.0, |zone| zone.depth(&HandAt::of(arm)));
+        forearm.max(hand)
+    }
+
     /// How far `place`, where `arm` puts the hand on `side`, must move to take the hand (its
     /// palm's capsule) out of the head's solids: out on the side of the place, along the
     /// normal there of the solid nearest it (zero when the hand is out). A place close to
@@ -647,6 +665,39 @@ type ClearPush = fn(&Placer, Side, &ArmPose, Vec3) -> Vec3;
 /// starts to read as the neighbouring notated value. Smaller misses stay measurable on the
 /// [`HandState`] (`arm.hand_rotation` against `rotation`) and in the metrics.
 pub const ORIENTATION_REPORT: f32 = 22.5_f32.to_radians();
+
+/// The miss reports of a hand moved after it was placed (`before`, now `after`: a pair
+/// moved out of the torso or nudged) made for where it ends, in place of those it had. A
+/// reach miss reads as a contact not made or as out of reach, which the state does not
+/// keep: the reading all of whose reports are there is the one the hand was placed with.
+pub(super) fn report_moved(
+    before: &HandState,
+    after: &HandState,
+    warnings: &mut Vec<PlaceWarning>,
+) {
+    if before.target == after.target {
+        return;
+    }
+    let reports = |state: &HandState, contact: bool| {
+        let mut out = Vec::new();
+        report_misses(state, contact, &mut out);
+        out
+    };
+    let contact = [true, false]
+        .into_iter()
+        .find(|&contact| {
+            reports(before, contact)
+                .iter()
+                .all(|w| warnings.contains(w))
+        })
+        .unwrap_or(false);
+    for old in reports(before, contact) {
+        if let Some(at) = warnings.iter().position(|w| *w == old) {
+            warnings.remove(at);
+        }
+    }
+    warnings.extend(reports(after, contact));
+}
 
 /// Warnings for a hand that did not get where or how it should.
 fn report_misses(state: &HandState, contact: bool, warnings: &mut Vec<PlaceWarning>) {

@@ -6,9 +6,11 @@ use glam::Vec3;
 
 use super::config;
 use super::location::{self, Reading};
+use super::nudge::NUDGE_GAIN;
 use super::parts::{self, HandPart};
 use super::placer::{
-    Aim, NamedPlace, Placer, PostureKind, Spot, move_kind, move_report, other_config, side_word,
+    Aim, NamedPlace, Placer, PostureKind, Spot, move_kind, move_report, other_config, report_moved,
+    side_word,
 };
 use super::spots::{
     Context, anchor_spot, neutral, notated, other_hand_spot, pair_first, pair_second_spot,
@@ -194,14 +196,16 @@ pub(super) fn resolve(
 /// first hand and its wrist would be inside the torso, the first hand is moved out by as much
 /// (if its spot may move, [`movability`]) and the second placed again on it, so the hands
 /// still meet (NGT AARDAPPEL: the right hand on the left in front of the chest had its wrist
-/// 40 mm in the torso). The first hand's pose is what a `nondominant` handshape copies.
+/// 40 mm in the torso); otherwise the pair may be nudged for the hands' turn
+/// ([`nudge_pair`]). The first hand's pose is what a `nondominant` handshape copies; a first
+/// hand moved has its misses reported where it ends.
 fn place_second(
     placer: &mut Placer,
     cx: &mut Context<'_>,
     first: (HandState, &Plan),
     second: (Side, HandConfig, &Plan),
 ) -> (HandState, HandState) {
-    let (mut first, first_plan) = first;
+    let (original, first_plan) = first;
     let (side, config, plan) = second;
     let mark = cx.warnings.len();
     let place_on = |placer: &mut Placer, cx: &mut Context<'_>, first: &HandState| {
@@ -215,12 +219,12 @@ fn place_second(
             Some(first),
         )
     };
+    let mut first = original.clone();
     let mut placed = place_on(placer, cx, &first);
     let (movable, body_contact) = movability(first_plan);
     if !(movable && follows_other(plan)) {
         return (first, placed);
     }
-    let start = first.target;
     for _ in 0..PAIR_CLEAR_ROUNDS {
         let push = placer.wrist_push(side, placed.arm.wrist, placed.target);
         if push == Vec3::ZERO {
@@ -230,7 +234,7 @@ fn place_second(
         cx.warnings.truncate(mark);
         placed = place_on(placer, cx, &first);
     }
-    let moved = first.target.distance(start);
+    let moved = first.target.distance(original.target);
     if moved > move_report(body_contact) {
         cx.warnings.push(PlaceWarning::hand(
             move_kind(body_contact),
@@ -241,8 +245,56 @@ fn place_second(
                 side_word(side)
             ),
         ));
+    } else if let Some(nudged) = nudge_pair(placer, cx, (&first, &placed), mark, &place_on) {
+        (first, placed) = nudged;
     }
+    report_moved(&original, &first, &mut cx.warnings);
     (first, placed)
+}
+
+/// The pair of `hands` (the first hand, the second placed on it by `place_on`) moved as one
+/// for the hands' turn, as a single hand's place in space is: each of the moves
+/// `Placer::pair_nudges` proposes placed again in full, and the one that turns the two
+/// furthest kept, if each hand keeps as clear of the body as before (`Placer::keeps_clear`)
+/// and the two turn at least the single hand's gain closer.
+/// The second hand is placed on the moved first, so the hands still meet. `None` when no
+/// move does; the pair's placement warnings are then as they were (those after `mark`).
+fn nudge_pair(
+    placer: &mut Placer,
+    cx: &mut Context<'_>,
+    hands: (&HandState, &HandState),
+    mark: usize,
+    place_on: &impl Fn(&mut Placer, &mut Context<'_>, &HandState) -> HandState,
+) -> Option<(HandState, HandState)> {
+    let (first, second) = hands;
+    let moves = placer.pair_nudges(first, second);
+    // No move gains by the quick measure: the pair stays.
+    moves[0]?;
+    let kept = cx.warnings.split_off(mark);
+    let error = |a: &HandState, b: &HandState| a.arm.orientation_error + b.arm.orientation_error;
+    let mut best: Option<(f32, HandState, HandState, Vec<PlaceWarning>)> = None;
+    for offset in moves.into_iter().flatten() {
+        let moved = placer.moved(first, offset);
+        let on_it = place_on(placer, cx, &moved);
+        let warnings = cx.warnings.split_off(mark);
+        let turned = error(&moved, &on_it);
+        let acceptable = placer.keeps_clear(first, &moved.arm, moved.target)
+            && placer.keeps_clear(second, &on_it.arm, on_it.target)
+            && error(first, second) - turned >= NUDGE_GAIN;
+        if acceptable && best.as_ref().is_none_or(|b| turned < b.0) {
+            best = Some((turned, moved, on_it, warnings));
+        }
+    }
+    match best {
+        Some((_, moved, on_it, warnings)) => {
+            cx.warnings.extend(warnings);
+            Some((moved, on_it))
+        }
+        None => {
+            cx.warnings.extend(kept);
+            None
+        }
+    }
 }
 
 /// Rounds of moving a pair out of the torso ([`place_second`]): the second hand follows the
