@@ -7,8 +7,7 @@ mod perform_support;
 use perform_support::*;
 use signloom::avatar::Avatar;
 use signloom::synth::Animation;
-use signloom::synth::perform::{PerformOptions, Performer, PlacerSource, perform};
-use signloom::synth::place::Placer;
+use signloom::synth::perform::{PerformOptions, Performer, perform};
 use signloom::synth::{Side, WarningKind};
 
 /// The index fingertip on the nose, fingers up, palm to the left, then a move out.
@@ -43,14 +42,7 @@ fn the_idle_hand_of_a_one_handed_sign_is_fed_its_rest_exactly() {
     // channels a micrometre jitter, now the still stretches are read as they are. The moving
     // hand's holds are fed their place, exactly, as well.
     for avatar in avatars() {
-        let performer = Performer::new(&avatar).unwrap();
-        let mut placer = Placer::new(&avatar, Side::Right).unwrap();
-        let mut source = PlacerSource {
-            placer: &mut placer,
-            avatar: &avatar,
-            previous: None,
-        };
-        let score = performer.score(&mut source, &[hamnosys(MOVE_OUT)], &still());
+        let score = scored(&avatar, MOVE_OUT);
         let dynamics = ChannelDynamics::new(1.0 / 30.0);
         let idle = score.hand(Side::Left);
         assert!(
@@ -223,14 +215,7 @@ const BRUSH_CHEST: &str = "hamfinger2,hamextfingeru,hampalml,hamchest,hamlrat,ha
 fn a_brushing_movement_passes_the_brushed_place_half_way() {
     for avatar in avatars() {
         // The plan passes exactly through the brushed place at the brushing moment…
-        let performer = Performer::new(&avatar).unwrap();
-        let mut placer = Placer::new(&avatar, Side::Right).unwrap();
-        let mut source = PlacerSource {
-            placer: &mut placer,
-            avatar: &avatar,
-            previous: None,
-        };
-        let score = performer.score(&mut source, &[hamnosys(BRUSH_CHEST)], &still());
+        let score = scored(&avatar, BRUSH_CHEST);
         let brush = score
             .marks
             .iter()
@@ -238,6 +223,7 @@ fn a_brushing_movement_passes_the_brushed_place_half_way() {
             .expect("a brushing moment");
         assert_eq!(brush.wanted_distance, 0.0, "brushing touches");
         let reference = score.hand(Side::Right).eval(brush.time);
+        let performer = Performer::new(&avatar).unwrap();
         let chain = &performer.hand(Side::Right).chain;
         let planned =
             reference.wrist + reference.rotation * chain.pinned(&reference.part, &reference.shape);

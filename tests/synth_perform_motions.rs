@@ -7,8 +7,7 @@ use glam::Quat;
 use perform_support::*;
 use signloom::avatar::Avatar;
 use signloom::synth::Animation;
-use signloom::synth::perform::{Performer, PlacerSource, perform};
-use signloom::synth::place::Placer;
+use signloom::synth::perform::perform;
 use signloom::synth::{Side, WarningKind};
 
 fn world_y(avatar: &Avatar, animation: &Animation, joint_name: &str) -> Vec<f32> {
@@ -86,17 +85,10 @@ fn nodding_turns_the_hand_at_the_wrist_and_finger_play_wiggles_the_fingers() {
         &still(),
     );
     // The plan nods the hand by the notated amplitude about the wrist, which stays put…
-    let performer = Performer::new(avatar).unwrap();
-    let mut placer = Placer::new(avatar, Side::Right).unwrap();
-    let mut source = PlacerSource {
-        placer: &mut placer,
+    let score = scored(
         avatar,
-        previous: None,
-    };
-    let signs = [hamnosys(
         "hamflathand,hamextfingero,hampalmd,hamchest,hamnodding",
-    )];
-    let score = performer.score(&mut source, &signs, &still());
+    );
     let (from, to) = (score.marks[0].time, score.signs[0].end);
     let timeline = score.hand(Side::Right);
     let base = timeline.eval(from);

@@ -172,3 +172,17 @@ pub fn non_finite(animation: &Animation) -> Option<String> {
         .find(|m| !m.position.is_finite() || !m.time.is_finite())
         .map(|m| format!("mark {m:?}"))
 }
+
+/// The score (the performance laid out in time, not animated) of the sign `names` on
+/// `avatar`, still, its postures placed for a right-handed signer.
+pub fn scored(avatar: &Avatar, names: &str) -> signloom::synth::perform::Score {
+    let performer = signloom::synth::perform::Performer::new(avatar).unwrap();
+    let mut placer =
+        signloom::synth::place::Placer::new(avatar, signloom::synth::Side::Right).unwrap();
+    let mut source = signloom::synth::perform::PlacerSource {
+        placer: &mut placer,
+        avatar,
+        previous: None,
+    };
+    performer.score(&mut source, &[hamnosys(names)], &still())
+}
