@@ -15,8 +15,9 @@
 //! `shapes` (handshape cache), [`hand_frames`] (the posed hand seen from its wrist), `parts`
 //! (notated and default hand parts), `location` (sites, grid, distances), `resolve` (which
 //! hand goes where and first, co-reference), `spots` (the target each plan gives: body, other
-//! hand, constellation), `nudge` (a place in space moved within its location so the hand can
-//! turn as notated), `placer` (the [`Placer`]), [`hand_point`] and
+//! hand, constellation), `nudge` (a place in space, or a pair of hands meeting there, moved
+//! within its location so the hands can turn as notated), `placements` (recent answers kept
+//! for the next keystroke), `placer` (the [`Placer`]), [`hand_point`] and
 //! `point_reach` (a hand point on a target, exactly, with the elbow helping the wrist),
 //! [`posture`] (a solved arm and hand into a pose).
 
