@@ -86,10 +86,7 @@ impl Placer {
         let axes = nudge_axes(&body, outward);
         let rig = &self.limb(side).rig;
         let acceptable = |arm: &ArmPose, at: Vec3| {
-            (arm.wrist + arm.hand_rotation * hand_point).distance(at) <= REACH_TOLERANCE
-                && self.wrist_push(side, arm.wrist, at) == Vec3::ZERO
-                && self.body_depth(side, arm) <= self.body_depth(side, &placed.1) + BODY_SLACK
-                && (placed.1.constraints_violated || !arm.constraints_violated)
+            self.clear_as(side, hand_point, (arm, at), &placed.1, REACH_TOLERANCE)
         };
         let cost =
             |offset: Vec3, arm: &ArmPose| arm.orientation_error + NUDGE_COST * offset.length();
@@ -124,9 +121,7 @@ impl Placer {
         let gain = error - best.1.1.orientation_error;
         (best.0 != Vec3::ZERO && gain >= NUDGE_GAIN).then_some(best)
     }
-}
 
-impl Placer {
     /// Moves of a pair of hands, `first` and `second` (placed on it), that may turn both
     /// clearly closer to their notated rotations, best first: the single hand's box
     /// searched with each hand solved quickly at its moved target (its own elbow offset, one
@@ -171,10 +166,11 @@ impl Placer {
         let mut gaining = Vec::new();
         descend_box(&axes, (before, ()), |offset| {
             let turned = quick(first, offset)? + quick(second, offset)?;
+            let cost = turned + NUDGE_COST * offset.length();
             if before - turned >= NUDGE_GAIN && gaining.iter().all(|&(_, o)| o != offset) {
-                gaining.push((turned + NUDGE_COST * offset.length(), offset));
+                gaining.push((cost, offset));
             }
-            Some((turned + NUDGE_COST * offset.length(), ()))
+            Some((cost, ()))
         });
         gaining.sort_by(|a, b| a.0.total_cmp(&b.0));
         for (slot, (_, offset)) in moves.iter_mut().zip(gaining) {
@@ -182,21 +178,32 @@ impl Placer {
         }
         moves
     }
-}
 
-impl Placer {
     /// Whether `arm`, holding `hand`'s part at `at` (a pair's hand moved), is no worse for
-    /// the body than the hand's own arm: it reaches as well (within the tolerance), its
-    /// wrist is out of the torso, it runs no deeper into the body, and it breaks no
-    /// constraint the hand's own arm kept.
+    /// the body than the hand's own arm ([`Placer::clear_as`]), reaching as well as it did
+    /// (within the tolerance).
     pub(super) fn keeps_clear(&self, hand: &HandState, arm: &ArmPose, at: Vec3) -> bool {
-        let miss = |arm: &ArmPose, at: Vec3| {
-            (arm.wrist + arm.hand_rotation * hand.hand_point).distance(at)
-        };
-        miss(arm, at) <= REACH_TOLERANCE.max(miss(&hand.arm, hand.target))
-            && self.wrist_push(hand.side, arm.wrist, at) == Vec3::ZERO
-            && self.body_depth(hand.side, arm) <= self.body_depth(hand.side, &hand.arm) + BODY_SLACK
-            && (hand.arm.constraints_violated || !arm.constraints_violated)
+        let miss = hand.reached_point().distance(hand.target);
+        let reach = REACH_TOLERANCE.max(miss);
+        self.clear_as(hand.side, hand.hand_point, (arm, at), &hand.arm, reach)
+    }
+
+    /// Whether `arm`, holding `hand_point` at `at` (a nudged place), is no worse for the
+    /// body than `before`, the arm at the place itself: it reaches within `reach` (m), its
+    /// wrist is out of the torso, it runs no deeper into the body (`Placer::body_depth`),
+    /// and it breaks no constraint `before` kept.
+    fn clear_as(
+        &self,
+        side: Side,
+        hand_point: Vec3,
+        (arm, at): (&ArmPose, Vec3),
+        before: &ArmPose,
+        reach: f32,
+    ) -> bool {
+        (arm.wrist + arm.hand_rotation * hand_point).distance(at) <= reach
+            && self.wrist_push(side, arm.wrist, at) == Vec3::ZERO
+            && self.body_depth(side, arm) <= self.body_depth(side, before) + BODY_SLACK
+            && (before.constraints_violated || !arm.constraints_violated)
     }
 }
 
