@@ -161,10 +161,12 @@ fn bench_perform(c: &mut Criterion) {
     });
 }
 
-/// A touch-nose sign and a two-handed sign with a location on the other hand, parsed and
-/// lowered, resolved on the default avatar (shapes and placements kept after the first call,
-/// as when the editor re-synthesizes on every keystroke, and on a new placer); and one arm re-solved for a target moved 5 mm,
-/// warm-started from the resolved arm (what the performer does per frame).
+/// A touch-nose sign, a two-handed sign with a location on the other hand and a pair of
+/// palms touching in front of the chest (which the pair's nudge moves for both hands'
+/// turn), parsed and lowered, resolved on the default avatar (shapes, placements and nudges
+/// kept after the first call, as when the editor re-synthesizes on every keystroke, and on a
+/// new placer); and one arm re-solved for a target moved 5 mm, warm-started from the
+/// resolved arm (what the performer does per frame).
 fn bench_place(c: &mut Criterion) {
     use signloom::avatar::default_avatar;
     use signloom::notation::names::from_names;
@@ -181,12 +183,18 @@ fn bench_place(c: &mut Criterion) {
     };
     let nose = manual("hamfinger2,hamextfingeril,hampalmdr,hamnose,hamtouch");
     let on_hand = manual("hamfinger2,hamextfingerd,hampalmd,hampalm,hamtouch");
+    let pair = manual(
+        "hamsymmlr,hamflathand,hamextfingero,hampalml,hamparbegin,hampalm,hamplus,hampalm,hamparend,hamtouch",
+    );
     let mut placer = Placer::new(&avatar, Side::Right).expect("rig");
     c.bench_function("place: resolve touch-nose posture", |b| {
         b.iter(|| black_box(placer.resolve(&avatar, None, &nose.posture, &nose.flags)))
     });
     c.bench_function("place: resolve two-handed posture on the other hand", |b| {
         b.iter(|| black_box(placer.resolve(&avatar, None, &on_hand.posture, &on_hand.flags)))
+    });
+    c.bench_function("place: resolve a pair nudged for both hands' turn", |b| {
+        b.iter(|| black_box(placer.resolve(&avatar, None, &pair.posture, &pair.flags)))
     });
     // The first resolve on a new placer: handshape solved and placement searched (the rows
     // above reuse both, as the editor does for every posture but the edited one).
@@ -206,6 +214,16 @@ fn bench_place(c: &mut Criterion) {
                 |mut placer| {
                     black_box(placer.resolve(&avatar, None, &on_hand.posture, &on_hand.flags))
                 },
+                criterion::BatchSize::SmallInput,
+            )
+        },
+    );
+    c.bench_function(
+        "place: resolve a pair nudged for both hands' turn, first time",
+        |b| {
+            b.iter_batched(
+                fresh,
+                |mut placer| black_box(placer.resolve(&avatar, None, &pair.posture, &pair.flags)),
                 criterion::BatchSize::SmallInput,
             )
         },

@@ -132,13 +132,26 @@ impl Placer {
     /// when the two are within [`NUDGE_FROM`] together. Kept for the next time the same pair
     /// is asked.
     pub(super) fn pair_nudges(&self, first: &HandState, second: &HandState) -> PairMoves {
-        let key =
-            |hand: &HandState| Key::new(hand.side, hand.hand_point, hand.target, hand.rotation);
         self.pair_nudges
             .borrow_mut()
-            .get_or_insert_with((key(first), key(second)), || {
+            .get_or_insert_with(pair_key(first, second), || {
                 self.search_pair_nudges(first, second)
             })
+    }
+
+    /// Keep the move the caller chose among [`Placer::pair_nudges`]' (or none), so the same
+    /// pair asked again places that one alone.
+    pub(super) fn settle_pair_nudge(
+        &self,
+        first: &HandState,
+        second: &HandState,
+        chosen: Option<Vec3>,
+    ) {
+        let mut moves = [None; PAIR_CANDIDATES];
+        moves[0] = chosen;
+        self.pair_nudges
+            .borrow_mut()
+            .replace(pair_key(first, second), moves);
     }
 
     /// [`Placer::pair_nudges`]'s search.
@@ -215,6 +228,12 @@ pub(super) const PAIR_CANDIDATES: usize = 3;
 
 /// A pair's candidate moves, best first.
 pub(super) type PairMoves = [Option<Vec3>; PAIR_CANDIDATES];
+
+/// What a pair's nudge is kept by: both hands' requests.
+fn pair_key(first: &HandState, second: &HandState) -> (Key, Key) {
+    let key = |hand: &HandState| Key::new(hand.side, hand.hand_point, hand.target, hand.rotation);
+    (key(first), key(second))
+}
 
 /// The axes of a place's box and how far it reaches along each (m): up and down, in depth,
 /// and sideways (`outward` first, so mirrored hands search in mirrored order).

@@ -70,8 +70,48 @@ impl<V: Copy, K: PartialEq> Recent<V, K> {
         answer
     }
 
+    /// Keep `answer` for `key` in place of what was kept (a search's candidates replaced by
+    /// the one chosen among them), or as a new answer.
+    pub fn replace(&mut self, key: K, answer: V) {
+        match self.entries.iter_mut().find(|(k, _)| *k == key) {
+            Some(entry) => entry.1 = answer,
+            None => {
+                if self.entries.len() == CAPACITY {
+                    self.entries.pop_front();
+                }
+                self.entries.push_back((key, answer));
+            }
+        }
+    }
+
     /// How many answers are kept.
     pub fn count(&self) -> usize {
         self.entries.len()
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    fn key(x: f32) -> Key {
+        Key::new(
+            Side::Right,
+            Vec3::ZERO,
+            Vec3::new(x, 0.0, 0.0),
+            Quat::IDENTITY,
+        )
+    }
+
+    #[test]
+    fn a_replaced_answer_is_what_the_key_gets_next() {
+        let mut recent: Recent<u32> = Recent::default();
+        assert_eq!(recent.get_or_insert_with(key(1.0), || 7), 7);
+        recent.replace(key(1.0), 3);
+        assert_eq!(recent.get_or_insert_with(key(1.0), || 9), 3);
+        assert_eq!(recent.count(), 1);
+        recent.replace(key(2.0), 5);
+        assert_eq!(recent.get_or_insert_with(key(2.0), || 9), 5);
+        assert_eq!(recent.count(), 2);
     }
 }

@@ -257,8 +257,9 @@ fn place_second(
 /// `Placer::pair_nudges` proposes placed again in full, and the one that turns the two
 /// furthest kept, if each hand keeps as clear of the body as before (`Placer::keeps_clear`)
 /// and the two turn at least the single hand's gain closer.
-/// The second hand is placed on the moved first, so the hands still meet. `None` when no
-/// move does; the pair's placement warnings are then as they were (those after `mark`).
+/// The second hand is placed on the moved first, so the hands still meet; the choice is
+/// kept, so the pair asked again places only the move chosen. `None` when no move does; the
+/// pair's placement warnings are then as they were (those after `mark`).
 fn nudge_pair(
     placer: &mut Placer,
     cx: &mut Context<'_>,
@@ -272,7 +273,7 @@ fn nudge_pair(
     moves[0]?;
     let kept = cx.warnings.split_off(mark);
     let error = |a: &HandState, b: &HandState| a.arm.orientation_error + b.arm.orientation_error;
-    let mut best: Option<(f32, HandState, HandState, Vec<PlaceWarning>)> = None;
+    let mut best: Option<(f32, Vec3, HandState, HandState, Vec<PlaceWarning>)> = None;
     for offset in moves.into_iter().flatten() {
         let moved = placer.moved(first, offset);
         let on_it = place_on(placer, cx, &moved);
@@ -282,11 +283,12 @@ fn nudge_pair(
             && placer.keeps_clear(second, &on_it.arm, on_it.target)
             && error(first, second) - turned >= NUDGE_GAIN;
         if acceptable && best.as_ref().is_none_or(|b| turned < b.0) {
-            best = Some((turned, moved, on_it, warnings));
+            best = Some((turned, offset, moved, on_it, warnings));
         }
     }
+    placer.settle_pair_nudge(first, second, best.as_ref().map(|b| b.1));
     match best {
-        Some((_, moved, on_it, warnings)) => {
+        Some((_, _, moved, on_it, warnings)) => {
             cx.warnings.extend(warnings);
             Some((moved, on_it))
         }
