@@ -298,6 +298,42 @@ impl HandConfig {
     }
 }
 
+impl HandConfig {
+    /// Takes the handshape of `other` with every modifier of it (bends, thumb, selected
+    /// and exempted fingers, digit contacts, splay, opening), unset ones included: a new
+    /// handshape is a whole handshape, so nothing of the old one's modifiers carries over
+    /// (NGT IETS: a pinch with the thumb's pad touching, then a fist).
+    pub fn take_shape_of(&mut self, other: &HandConfig) {
+        macro_rules! copy {
+            ($($field:ident),*) => {$( self.$field = other.$field.clone(); )*};
+        }
+        copy!(
+            handshape,
+            second_handshape,
+            approx_shape,
+            splay,
+            main_bend,
+            second_main_bend,
+            thumb_pos,
+            second_thumb_pos,
+            cee_opening,
+            second_cee_opening,
+            special_fingers,
+            exempted_digits,
+            digit_bends,
+            contact_pair,
+            contact_kind,
+            second_contact_pair,
+            second_contact_kind,
+            thumb_between,
+            thumb_enclosed,
+            thumb_contact,
+            opposed_finger,
+            successive_fingers
+        );
+    }
+}
+
 /// One step of a posture's hand description: either for the hands together (one hand, or
 /// both hands under symmetry) or split between the dominant and non-dominant hand
 /// (`split_handconfig`).
@@ -312,4 +348,32 @@ pub enum HandConfigStep {
         /// What the non-dominant hand does.
         nondominant: Box<HandConfig>,
     },
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn a_new_handshape_takes_its_own_modifiers_and_keeps_the_orientation() {
+        let mut pinch = HandConfig {
+            handshape: Some(Handshape::Pinch12),
+            thumb_contact: Some(FingerPart::Pad),
+            main_bend: Some(BendCode::from_units([4, 0, 0])),
+            second_handshape: Some(Handshape::Flat),
+            palm_dir: Some(Direction::parse("l").unwrap()),
+            ..HandConfig::default()
+        };
+        let fist = HandConfig {
+            handshape: Some(Handshape::Fist),
+            ..HandConfig::default()
+        };
+        pinch.take_shape_of(&fist);
+        assert_eq!(pinch.handshape, Some(Handshape::Fist));
+        assert_eq!(
+            (pinch.thumb_contact, pinch.main_bend, pinch.second_handshape),
+            (None, None, None)
+        );
+        assert_eq!(pinch.palm_dir, Some(Direction::parse("l").unwrap()));
+    }
 }

@@ -313,6 +313,7 @@ const PAIR_CLEAR_ROUNDS: usize = 2;
 /// nail at the skin, put the hand inside the head and the elbow over it). A sign's start
 /// with both a handshape and a location is taken as written; without one of them (the second
 /// sign of a sequence notating only a new location) it keeps the rest from the sign before.
+/// A new handshape comes with its own modifiers only.
 fn carried(
     previous: Option<&HandState>,
     own: HandConfig,
@@ -327,6 +328,9 @@ fn carried(
     }
     let mut config = previous.clone();
     config.overlay(&own);
+    if own.handshape.is_some() {
+        config.take_shape_of(&own);
+    }
     // A newly notated direction replaces the old one with its qualifiers (overlay would
     // keep the old second direction and or the flags).
     if own.ext_finger_dir.is_some() {
