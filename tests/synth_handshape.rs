@@ -2,8 +2,12 @@
 #![allow(clippy::needless_range_loop)] // finger i of the tips array is finger i-1 of the geometry
 
 use glam::Vec3;
-use signloom::phonology::{BEND_NAMES, BendCode, CeeOpening, Handshape as BaseForm, ThumbCode};
+use signloom::phonology::{
+    BEND_NAMES, BendCode, CeeOpening, Digits, FingerPart, HandConfig, Handshape as BaseForm,
+    ThumbCode,
+};
 use signloom::synth::Side;
+use signloom::synth::handshape::digits::{finger_part_point, thumb_part_point};
 use signloom::synth::handshape::{
     BASE_FORMS, HandGeometry, HandPose, HandshapeSpec, solve_handshape,
 };
@@ -316,5 +320,285 @@ fn every_combination_stays_within_the_avatars_joint_limits() {
         "{:.1}° past the limits: {}",
         worst.0.to_degrees(),
         worst.1
+    );
+}
+
+/// A request as a gestural `handconfig` gives it.
+fn from_config(edit: impl FnOnce(&mut HandConfig)) -> HandshapeSpec {
+    let mut config = HandConfig::default();
+    edit(&mut config);
+    HandshapeSpec::from_config(&config).expect("a handshape")
+}
+
+fn digits(text: &str) -> Option<Digits> {
+    Some(Digits::parse(text).unwrap())
+}
+
+#[test]
+fn a_thumb_contact_touches_the_part_of_the_finger_it_names() {
+    // NGT F (the thumb on the curled index's nail), OK's first shape (thumb tip to the
+    // closed middle finger's tip, in the palm: the smaller hand's thumb gets within 3 mm),
+    // IETS (the index tip on the thumb's pad). Name, request, finger, its part, the thumb's
+    // part, how near (m).
+    let cases = [
+        (
+            "F",
+            from_config(|c| {
+                c.handshape = Some(BaseForm::Pinch12Open);
+                c.contact_pair = digits("12");
+                c.contact_kind = Some(FingerPart::Nail);
+            }),
+            0,
+            FingerPart::Nail,
+            FingerPart::Tip,
+            1e-3,
+        ),
+        (
+            "OK",
+            from_config(|c| {
+                c.handshape = Some(BaseForm::Finger2);
+                c.main_bend = Some(bend("round"));
+                c.thumb_pos = Some(OPPOSED);
+                c.contact_pair = digits("31");
+                c.contact_kind = Some(FingerPart::Tip);
+            }),
+            1,
+            FingerPart::Tip,
+            FingerPart::Tip,
+            3e-3,
+        ),
+        (
+            "IETS",
+            from_config(|c| {
+                c.handshape = Some(BaseForm::Pinch12);
+                c.thumb_contact = Some(FingerPart::Pad);
+            }),
+            0,
+            FingerPart::Tip,
+            FingerPart::Pad,
+            1e-3,
+        ),
+    ];
+    for g in [HandGeometry::hanim_default(), other_hand()] {
+        for (name, spec, finger, part, thumb_part, near) in &cases {
+            let p = pose(spec.clone(), &g);
+            let on_finger = finger_part_point(&g, *finger, &p.fingers[*finger], *part);
+            let on_thumb = thumb_part_point(&g, &p.thumb, *thumb_part);
+            let d = on_thumb.distance(on_finger);
+            assert!(d < *near, "{name}: {:.2} mm apart", d * 1e3);
+            assert!((p.contact_residual.unwrap() - d).abs() < 1e-4, "{name}");
+        }
+    }
+    // The parts are where their names say: the pad in front of the nail.
+    let g = HandGeometry::hanim_default();
+    let straight = pose(HandshapeSpec::base(BaseForm::Flat), &g);
+    let nail = finger_part_point(&g, 0, &straight.fingers[0], FingerPart::Nail);
+    let pad = finger_part_point(&g, 0, &straight.fingers[0], FingerPart::Pad);
+    assert!(
+        pad.x - nail.x > 0.012,
+        "pad {pad} is palmar of the nail {nail}"
+    );
+}
+
+#[test]
+fn a_thumb_that_cannot_reach_its_contact_gets_as_near_as_it_goes_and_says_how_near() {
+    // NGT K: the thumb at the middle joint of a middle finger bent at the knuckle. The
+    // H-Anim thumb (an 8 cm metacarpal, its MCP and IP at their limits) does not quite get
+    // there; the middle finger bends less (as a signer's does) to meet it.
+    let k = from_config(|c| {
+        c.handshape = Some(BaseForm::Finger23Spread);
+        c.digit_bends[2] = Some(bend("bent"));
+        c.contact_pair = digits("13");
+        c.contact_kind = Some(FingerPart::MidJoint);
+    });
+    let g = HandGeometry::hanim_default();
+    let p = pose(k, &g);
+    let on_finger = finger_part_point(&g, 1, &p.fingers[1], FingerPart::MidJoint);
+    let d = p.tips(&g, Side::Right)[0].distance(on_finger);
+    assert!(d < 4e-3, "K: {:.1} mm apart", d * 1e3);
+    assert!(
+        (p.contact_residual.unwrap() - d).abs() < 1e-4,
+        "the residual says the gap"
+    );
+    let mcp = p.fingers[1].mcp.to_degrees();
+    assert!(
+        (60.0..=90.0).contains(&mcp),
+        "the middle finger still bent: {mcp:.0}°"
+    );
+    assert!(p.fingers[0].mcp.abs() < 1e-6, "the index straight");
+}
+
+#[test]
+fn a_pinch_of_the_notated_fingers_meets_them_and_leaves_the_others_as_the_base_form() {
+    let g = HandGeometry::hanim_default();
+    // NGT P: the thumb and middle finger meet, index, ring and little stand as in the
+    // open pinch.
+    let p = pose(
+        from_config(|c| {
+            c.handshape = Some(BaseForm::Pinch12Open);
+            c.special_fingers = digits("3");
+        }),
+        &g,
+    );
+    let tips = p.tips(&g, Side::Right);
+    assert!(tips[0].distance(tips[2]) < 1e-3);
+    for i in [0, 2, 3] {
+        assert!(
+            p.fingers[i].mcp.abs() < 1e-6 && p.fingers[i].pip.abs() < 1e-6,
+            "{i}"
+        );
+    }
+    // NGT INJECTIE: thumb, index and middle together, the other two closed as in pinch12.
+    let p = pose(
+        from_config(|c| {
+            c.handshape = Some(BaseForm::Pinch12);
+            c.special_fingers = digits("23");
+            c.exempted_digits = digits("23");
+            c.main_bend = Some(bend("bent"));
+        }),
+        &g,
+    );
+    let tips = p.tips(&g, Side::Right);
+    assert!(tips[0].distance((tips[1] + tips[2]) * 0.5) < 1e-3);
+    assert!(p.fingers[2].mcp > 80f32.to_radians() && p.fingers[3].mcp > 80f32.to_radians());
+    // NGT HOE: the thumb opposed to the ring finger (`opposedfinger`).
+    let p = pose(
+        from_config(|c| {
+            c.handshape = Some(BaseForm::Pinch12Open);
+            c.special_fingers = digits("4");
+            c.opposed_finger = digits("4");
+        }),
+        &g,
+    );
+    // The ring finger leans toward the thumb; the thumb's cone stops it 5 mm short on this
+    // hand (it met the index, 4 cm away, before opposed fingers were read).
+    let tips = p.tips(&g, Side::Right);
+    assert!(
+        tips[0].distance(tips[3]) < 6e-3,
+        "{:.1} mm",
+        tips[0].distance(tips[3]) * 1e3
+    );
+    assert!(tips[0].distance(tips[1]) > 0.03, "the index stands free");
+}
+
+#[test]
+fn the_main_bend_of_a_pinch_shapes_the_fingers_that_meet_the_thumb() {
+    for g in [HandGeometry::hanim_default(), other_hand()] {
+        // The flat O: all four straight, bent at the knuckles, their tips at the thumb.
+        let mut flat_o = HandshapeSpec::base(BaseForm::PinchAll);
+        flat_o.bend = Some(bend("bent"));
+        let p = pose(flat_o, &g);
+        for f in &p.fingers {
+            assert!(f.mcp > 20f32.to_radians() && f.pip.abs() < 1e-6 && f.dip.abs() < 1e-6);
+        }
+        assert!(p.contact_residual.unwrap() < 1e-3);
+        // The open pinch bent: the index straight to the thumb, the others straight up.
+        let mut open = HandshapeSpec::base(BaseForm::Pinch12Open);
+        open.bend = Some(bend("bent"));
+        let p = pose(open, &g);
+        assert!(p.fingers[0].pip.abs() < 1e-6 && p.fingers[0].mcp > 20f32.to_radians());
+        for f in &p.fingers[1..] {
+            assert!(f.mcp.abs() < 1e-6 && f.pip.abs() < 1e-6);
+        }
+        // NGT D: the fingers meeting the thumb are exempted from the double bend, which
+        // then bends no finger (the index stands straight).
+        let d = pose(
+            from_config(|c| {
+                c.handshape = Some(BaseForm::Pinch12Open);
+                c.special_fingers = digits("345");
+                c.exempted_digits = digits("345");
+                c.main_bend = Some(bend("dblbent"));
+            }),
+            &g,
+        );
+        assert!(d.fingers[0].mcp.abs() < 1e-6 && d.fingers[0].pip.abs() < 1e-6);
+        assert!(d.contact_residual.unwrap() < 1e-3);
+    }
+}
+
+#[test]
+fn exempted_fingers_keep_the_base_form_under_the_main_bend() {
+    let g = HandGeometry::hanim_default();
+    let p = pose(
+        from_config(|c| {
+            c.handshape = Some(BaseForm::Flat);
+            c.main_bend = Some(bend("bent"));
+            c.exempted_digits = digits("12");
+        }),
+        &g,
+    );
+    assert!(p.fingers[0].mcp.abs() < 1e-6, "the index is exempted");
+    for f in &p.fingers[1..] {
+        assert!((f.mcp - 90f32.to_radians()).abs() < 1e-4);
+    }
+}
+
+#[test]
+fn crossed_fingers_cross_and_the_first_lies_on_the_second_s_nail() {
+    for g in [HandGeometry::hanim_default(), other_hand()] {
+        // NGT R: index and middle extended, crossed, the thumb across.
+        let plain = |c: &mut HandConfig| {
+            c.handshape = Some(BaseForm::Finger23);
+            c.thumb_pos = Some(ACROSS);
+        };
+        let apart = pose(from_config(plain), &g).tips(&g, Side::Right);
+        let crossed = pose(
+            from_config(|c| {
+                plain(c);
+                c.contact_pair = digits("23");
+                c.contact_kind = Some(FingerPart::Nail);
+            }),
+            &g,
+        );
+        let tips = crossed.tips(&g, Side::Right);
+        assert!(
+            apart[1].z > apart[2].z,
+            "the index is radial of the middle finger"
+        );
+        assert!(
+            tips[1].z < tips[2].z,
+            "crossed, the index tip is ulnar of the middle tip"
+        );
+        assert!(tips[1].x < tips[2].x - 0.01, "and on its back (dorsal)");
+        let dorsal = tips[2].x - tips[1].x;
+        assert!(dorsal < 0.03, "still touching: {:.1} mm", dorsal * 1e3);
+    }
+}
+
+#[test]
+fn an_enclosed_thumb_lies_across_the_palm_under_the_fingers() {
+    let g = HandGeometry::hanim_default();
+    // NGT E: the fingers hooked over a thumb laid across the palm.
+    let e = pose(
+        from_config(|c| {
+            c.handshape = Some(BaseForm::Flat);
+            c.main_bend = Some(bend("dblhooked"));
+            c.thumb_pos = Some(ACROSS);
+            c.thumb_enclosed = true;
+        }),
+        &g,
+    );
+    let across = pose(
+        from_config(|c| {
+            c.handshape = Some(BaseForm::Flat);
+            c.main_bend = Some(bend("dblhooked"));
+            c.thumb_pos = Some(ACROSS);
+        }),
+        &g,
+    );
+    // The H-Anim thumb cannot fold its tip onto its own palm (§ the solver's note); it lies
+    // as near the knuckles of the middle and ring fingers as it goes, further across the
+    // hand than a thumb merely across.
+    let tip = e.tips(&g, Side::Right)[0];
+    let across_tip = across.tips(&g, Side::Right)[0];
+    let knuckles = g.fingers[1].mcp.lerp(g.fingers[2].mcp, 0.5);
+    assert!(
+        tip.z < across_tip.z - 0.005,
+        "further across: {tip} / {across_tip}"
+    );
+    assert!(tip.distance(knuckles) < across_tip.distance(knuckles));
+    assert!(
+        tip.z < g.fingers[0].mcp.z && tip.z > g.fingers[3].mcp.z,
+        "within the hand"
     );
 }

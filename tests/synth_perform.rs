@@ -317,3 +317,68 @@ fn what_is_not_performed_is_reported_on_its_symbols_with_a_time() {
         "{time} outside {sign:?}"
     );
 }
+
+/// NGT handshapes that name a digit contact, the fingers of a pinch or an enclosed thumb
+/// are performed as notated, on both avatars: at the sign's last target moment the thumb
+/// tip is where the shape puts it (the avatar's own forward kinematics), and nothing is
+/// reported as posed without.
+#[test]
+fn ngt_digit_contacts_and_pinches_of_other_fingers_are_posed_as_notated() {
+    // Gloss, the digits (2–5) whose tips' mean the thumb tip meets (three or more bunch
+    // behind the leading two), the digit whose tip stands free of the thumb (≥ 4 cm).
+    let cases: [(&str, &[u8], Option<u8>); 8] = [
+        ("P-SP", &[3], Some(2)),
+        ("D-SP", &[3, 4], Some(2)),
+        ("INJECTIE", &[2, 3], Some(5)),
+        ("VERDOVEN", &[2, 3], Some(5)),
+        ("F-SP", &[], Some(3)),
+        ("E-SP", &[], None),
+        ("R-SP", &[], None),
+        ("IETS", &[], None),
+    ];
+    let tip = |digit: u8| format!("r_carpal_distal_phalanx_{digit}_tip");
+    for avatar in avatars() {
+        for (gloss, meets, free) in cases {
+            let sign = ngt(gloss).remove(0);
+            let animation = performed(&avatar, &sign);
+            let unposed: Vec<_> = animation
+                .warnings
+                .iter()
+                .filter(|w| w.message.contains("posed without"))
+                .collect();
+            assert!(unposed.is_empty(), "{gloss}: {unposed:?}");
+            let mark = animation
+                .targets
+                .iter()
+                .rfind(|m| m.side == Side::Right)
+                .expect("a target of the right hand");
+            let world = avatar
+                .skeleton
+                .forward_kinematics(&animation.sample(mark.time));
+            let at = |digit: u8| {
+                let (joint, offset) = end_site(&avatar, &tip(digit));
+                world.point(joint, offset)
+            };
+            let thumb = at(1);
+            if !meets.is_empty() {
+                let mean = meets.iter().map(|d| at(*d)).sum::<glam::Vec3>() / meets.len() as f32;
+                let d = thumb.distance(mean);
+                assert!(
+                    d < 6e-3,
+                    "{gloss} on {}: thumb to {meets:?} {:.1} mm",
+                    avatar.name,
+                    d * 1e3
+                );
+            }
+            if let Some(digit) = free {
+                let d = thumb.distance(at(digit));
+                assert!(
+                    d > 0.04,
+                    "{gloss} on {}: digit {digit} {:.1} mm from the thumb",
+                    avatar.name,
+                    d * 1e3
+                );
+            }
+        }
+    }
+}

@@ -6,6 +6,7 @@
 //! actual hand [`geometry`] so its tip meets (or faces, at the notated gap) the finger tip.
 //! [`spec`] gathers the notation side (the phonology's `handconfig`) into one request.
 
+pub mod digits;
 pub mod geometry;
 pub mod solve;
 pub mod spec;
@@ -13,4 +14,4 @@ pub mod tables;
 
 pub use geometry::{DIGIT_JOINTS, FingerGeometry, HandGeometry, HandGeometryError, ThumbGeometry};
 pub use solve::{FingerAngles, HandPose, ThumbAngles, solve_handshape};
-pub use spec::{BASE_FORMS, HandshapeError, HandshapeSpec};
+pub use spec::{BASE_FORMS, DigitContact, HandshapeError, HandshapeSpec};

@@ -3,6 +3,7 @@
 
 use glam::{Mat3, Quat, Vec3};
 
+use super::digits::{bring_together, finger_part_point, thumb_part_point};
 use super::geometry::{HandGeometry, finger_positions, thumb_positions};
 use super::spec::{HandshapeError, HandshapeSpec};
 use super::tables::{
@@ -11,7 +12,7 @@ use super::tables::{
     default_thumb, opposing_fingers, selected_fingers, thumb_angles_deg, thumb_range,
 };
 use crate::avatar::JointLimits;
-use crate::phonology::{BendCode, CeeOpening, Handshape};
+use crate::phonology::{BendCode, CeeOpening, FingerPart, Handshape};
 use crate::synth::Side;
 use crate::synth::side::MirrorFromRight;
 
@@ -41,6 +42,10 @@ const JACOBIAN_STEP: f32 = 1e-3;
 /// a finger's half-thickness (≈ 9 mm) plus the thumb's (≈ 10 mm), my estimate for an adult
 /// hand of 0.19 m.
 const THUMB_ACROSS_CLEARANCE: f32 = 0.019;
+/// Distance (m) from the palm's joint centres to the centre of a thumb enclosed by the
+/// fingers: the palm's half-thickness is behind the joint centres, so the thumb's own
+/// half-thickness (≈ 10 mm) above them lays it on the palm.
+const THUMB_ENCLOSED_CLEARANCE: f32 = 0.010;
 /// Direction from the finger tip to the thumb tip across a cee's opening, in the right-hand
 /// frame: proximal (toward the wrist) and a little palmar and radial, as in the cee glyph.
 const CEE_OPENING_DIRECTION: Vec3 = Vec3::new(0.3, 0.9, 0.3);
@@ -93,7 +98,7 @@ impl ThumbAngles {
     }
 
     /// Local joint rotations `[cmc, mcp, ip]`, right-hand frame.
-    fn local_rotations(&self) -> [Quat; 3] {
+    pub(super) fn local_rotations(&self) -> [Quat; 3] {
         [
             Quat::from_rotation_x(self.sweep) * Quat::from_rotation_y(self.abduction),
             Quat::from_rotation_y(self.mcp),
@@ -109,7 +114,7 @@ impl FingerAngles {
     /// (a rotation about an axis across the finger): applied one after the other they
     /// would turn a flexed, spread finger about its own axis (10° for the little finger of
     /// `pinchall`), which the avatar's limits refuse.
-    fn local_rotations(&self) -> [Quat; 4] {
+    pub(super) fn local_rotations(&self) -> [Quat; 4] {
         [
             Quat::from_rotation_z(self.cmc),
             Quat::from_scaled_axis(Vec3::Z * self.mcp - Vec3::X * self.spread),
@@ -217,19 +222,50 @@ pub fn solve_handshape(
     if !(0.0..=2.0).contains(&splay) {
         return Err(HandshapeError::BadSplay(splay));
     }
-    let selected = spec.selected.unwrap_or_else(|| selected_fingers(spec.base));
-    let opposing = opposing_fingers(spec.base);
+    let thumb_contact = spec
+        .contacts
+        .iter()
+        .flatten()
+        .find_map(|c| c.thumb_to().map(|finger| (finger, c.part)));
+    let opposing = pinch_partners(spec, thumb_contact.map(|(finger, _)| finger));
+    let selected = spec.selected.unwrap_or_else(|| match opposing {
+        // A pinch of other fingers than its own: the rest are as the base form has the
+        // fingers beside the index (extended in the open forms, closed otherwise).
+        Some(partners) if opposing != opposing_fingers(spec.base) => {
+            if selected_fingers(spec.base)[1] {
+                partners.map(|p| !p)
+            } else {
+                [false; 4]
+            }
+        }
+        _ => selected_fingers(spec.base),
+    });
     let mut fingers = [FingerAngles::default(); 4];
     for i in 0..4 {
         let f = &mut fingers[i];
         if selected[i] && opposing.is_none_or(|o| !o[i]) {
-            let code = spec.digit_bends[i + 1].or(spec.bend).unwrap_or(STRAIGHT);
+            // In a pinch or cee the main bend shapes the fingers that meet the thumb
+            // (below); the others take only their own digit's bend.
+            let main = if spec.exempted[i] || opposing.is_some() {
+                None
+            } else {
+                spec.bend
+            };
+            let code = spec.digit_bends[i + 1].or(main).unwrap_or(STRAIGHT);
             [f.mcp, f.pip, f.dip] = bend_angles(code);
             f.spread = deg(SPREAD_DEG[i] * splay);
         } else if opposing.is_none_or(|o| !o[i]) {
             [f.mcp, f.pip, f.dip] = CLOSED_FINGER_DEG.map(deg);
             f.cmc = deg(CLOSED_CMC_DEG[i]);
         }
+    }
+    for contact in spec.contacts.iter().flatten() {
+        if let Some((first, second)) = contact.fingers() {
+            bring_together(geometry, &mut fingers, first, second, contact.part);
+        }
+    }
+    for finger in &mut fingers {
+        finger.spread = coupled_spread(finger.spread, finger.mcp);
     }
     let mut thumb = ThumbAngles::from_array(thumb_angles_deg(thumb_code).map(deg));
     if let Some(code) = spec.digit_bends[0] {
@@ -242,23 +278,25 @@ pub fn solve_handshape(
     // A table row plus a notated thumb bend can pass the thumb's range (`bend1` on an
     // across thumb); the joints stop there.
     let mut thumb = clamp_thumb(thumb, geometry);
+    let thumb_part = spec.thumb_part.unwrap_or(FingerPart::Tip);
     let mut contact_residual = None;
-    if opposing.is_none() && thumb_code == THUMB_ACROSS && spec.digit_bends[0].is_none() {
-        let target = thumb_across_target(geometry, &fingers, &selected);
-        let problem = ContactProblem {
-            geometry,
-            fingers: [false; 4],
-            curl: [0.0; 3],
-            spread: [0.0; 4],
-            gap: 0.0,
-            fixed_target: Some(target),
-            tolerance: ACROSS_TOLERANCE,
-        };
-        thumb = problem.solve(thumb).0;
-    }
+    let fixed = |target: ThumbTarget, tolerance: f32| ContactProblem {
+        geometry,
+        fingers: [false; 4],
+        curl: [[0.0; 3]; 4],
+        cupping: [0.0; 4],
+        spread: [0.0; 4],
+        gap: 0.0,
+        target,
+        thumb_part,
+        tolerance,
+    };
     if let Some(opposing) = opposing {
         let is_cee = spec.base.is_cee();
-        let all = opposing.iter().all(|o| *o);
+        // Three or four fingers bunch: the thumb meets the two that lead (the index and
+        // middle tips in the pinchall/ceeall glyphs, the middle and ring of NGT D's pinch of
+        // 3, 4, 5) and the others gather behind them.
+        let bunched = opposing.iter().filter(|o| **o).count() >= 3;
         let (curl, gap) = if is_cee {
             let gap = match spec.cee_opening {
                 Some(CeeOpening::Tight) => CEE_GAP[0],
@@ -269,24 +307,46 @@ pub fn solve_handshape(
         } else {
             (PINCH_CURL_DEG, 0.0)
         };
-        // With all fingers bunched the thumb meets the index and middle tips, which lead;
-        // ring and little gather behind them (as in the pinchall/ceeall glyphs).
-        let meets = if all {
-            [true, true, false, false]
+        let meets = if bunched {
+            let mut leading = opposing;
+            for i in (0..4).filter(|&i| opposing[i]).skip(2) {
+                leading[i] = false;
+            }
+            leading
         } else {
             opposing
         };
+        let target = match thumb_contact {
+            Some((finger, part)) if part != FingerPart::Tip => ThumbTarget::Part(finger, part),
+            _ => ThumbTarget::Tips,
+        };
+        // Each meeting finger curls as its bend says (the digit's own, else the main bend
+        // unless it is exempted: `pinchall` bent is the flat O), else as pinches and cees
+        // curl; the solve scales the curl until the thumb meets it.
+        let curl: [[f32; 3]; 4] = std::array::from_fn(|i| {
+            let main = if spec.exempted[i] { None } else { spec.bend };
+            match spec.digit_bends[i + 1].or(main) {
+                Some(code) => bend_angles(code),
+                None => curl.map(deg),
+            }
+        });
         let contact = ContactProblem {
             geometry,
             fingers: meets,
-            curl: curl.map(deg),
-            spread: if all {
-                BUNCHED_SPREAD_DEG.map(deg)
-            } else {
-                [0.0; 4]
-            },
+            curl,
+            cupping: [0.0; 4],
+            // Bunched fingers gather toward the leading pair; a ring or little finger that
+            // meets the thumb alone leans toward it as far (NGT HOE's ring finger).
+            spread: std::array::from_fn(|i| {
+                if bunched || (opposing[i] && i >= 2) {
+                    deg(BUNCHED_SPREAD_DEG[i])
+                } else {
+                    0.0
+                }
+            }),
             gap,
-            fixed_target: None,
+            target,
+            thumb_part,
             tolerance: CONTACT_TOLERANCE,
         };
         let preferred = ThumbAngles::from_array(thumb_angles_deg(THUMB_OPPOSED).map(deg));
@@ -298,6 +358,42 @@ pub fn solve_handshape(
             }
         }
         contact_residual = Some(residual);
+    } else if let Some((finger, part)) = thumb_contact {
+        // The thumb goes to a part of a finger posed already (NGT K: the thumb at the bent
+        // middle finger's middle joint). The finger may curl a little more or less, as a
+        // pinch's fingers do, where the thumb cannot reach it as posed (the solve keeps it
+        // as near its notated bend as the contact allows).
+        let posed = fingers[finger];
+        let mut meets = [false; 4];
+        meets[finger] = true;
+        let mut curl = [[0.0; 3]; 4];
+        curl[finger] = [posed.mcp, posed.pip, posed.dip];
+        let mut spread = [0.0; 4];
+        spread[finger] = posed.spread;
+        let mut cupping = [0.0; 4];
+        cupping[finger] = posed.cmc;
+        let contact = ContactProblem {
+            fingers: meets,
+            curl,
+            spread,
+            cupping,
+            ..fixed(ThumbTarget::Part(finger, part), CONTACT_TOLERANCE)
+        };
+        let preferred = ThumbAngles::from_array(thumb_angles_deg(THUMB_OPPOSED).map(deg));
+        let (solved_thumb, scale, residual) = contact.solve(preferred);
+        thumb = solved_thumb;
+        fingers[finger] = contact.finger(finger, scale);
+        contact_residual = Some(residual);
+    } else if spec.thumb_enclosed {
+        let target = thumb_enclosed_target(geometry);
+        thumb = fixed(ThumbTarget::Fixed(target), ACROSS_TOLERANCE)
+            .solve(thumb)
+            .0;
+    } else if thumb_code == THUMB_ACROSS && spec.digit_bends[0].is_none() {
+        let target = thumb_across_target(geometry, &fingers, &selected);
+        thumb = fixed(ThumbTarget::Fixed(target), ACROSS_TOLERANCE)
+            .solve(thumb)
+            .0;
     }
     for finger in &mut fingers {
         finger.spread = coupled_spread(finger.spread, finger.mcp);
@@ -306,6 +402,18 @@ pub fn solve_handshape(
         thumb,
         fingers,
         contact_residual,
+    })
+}
+
+/// The fingers that meet the thumb, for a pinch or cee base form: those the notation
+/// names (`specialfingers`, `opposedfinger`, or the finger a thumb contact names, which
+/// then is the partner), else the base form's own. `None` for every other form.
+fn pinch_partners(spec: &HandshapeSpec, thumb_contact: Option<usize>) -> Option<[bool; 4]> {
+    let own = opposing_fingers(spec.base)?;
+    let partners = spec.opposing.unwrap_or(own);
+    Some(match thumb_contact {
+        Some(finger) if !partners[finger] => std::array::from_fn(|i| i == finger),
+        _ => partners,
     })
 }
 
@@ -355,35 +463,67 @@ fn thumb_across_target(
     sum / closed.len() as f32 + palmar
 }
 
-/// The thumb tip must meet the mean tip of the fingers it meets (plus a gap for cee shapes),
-/// while the opposing fingers curl by a common scale.
+/// Where a thumb enclosed by the fingers (`thumbenclosed`, NGT E) lies: across the palm,
+/// its tip on the palm side of the middle and ring knuckles, [`THUMB_ENCLOSED_CLEARANCE`] out
+/// from the joint centres, so the fingers close over it. A thumb whose metacarpal is as long
+/// as the H-Anim one's (8 cm) cannot fold its tip that near its own base; it stops as near
+/// as its joints allow, further across the hand than a thumb merely across.
+fn thumb_enclosed_target(geometry: &HandGeometry) -> Vec3 {
+    let [_, middle, ring, _] = &geometry.fingers;
+    middle.mcp.lerp(ring.mcp, 0.5) + Vec3::X * THUMB_ENCLOSED_CLEARANCE
+}
+
+/// What the thumb's touching part must meet.
+#[derive(Debug, Clone, Copy)]
+enum ThumbTarget {
+    /// The mean tip of the fingers it meets (plus a gap for cee shapes).
+    Tips,
+    /// A part of one finger that curls with the pinch (NGT F: the index's nail).
+    Part(usize, FingerPart),
+    /// A fixed point (thumb across or enclosed, a finger posed already).
+    Fixed(Vec3),
+}
+
+/// The thumb's touching part (its tip unless notated) must meet its target, while the
+/// opposing fingers curl by a common scale.
 struct ContactProblem<'a> {
     geometry: &'a HandGeometry,
     /// The fingers whose mean tip the thumb meets.
     fingers: [bool; 4],
-    curl: [f32; 3],
+    /// Each finger's curl at scale 1, MCP / PIP / DIP (radians).
+    curl: [[f32; 3]; 4],
+    /// Each finger's carpometacarpal flexion (radians; a closed finger's palm cupping).
+    cupping: [f32; 4],
     spread: [f32; 4],
     gap: f32,
-    /// A fixed point for the thumb tip instead of finger tips (thumb across).
-    fixed_target: Option<Vec3>,
+    target: ThumbTarget,
+    /// The part of the thumb that touches.
+    thumb_part: FingerPart,
     /// Residual (m) at which the solve stops.
     tolerance: f32,
 }
 
 impl ContactProblem<'_> {
+    /// Finger `i` curled by `scale`, each joint stopping at its full flexion (a bend
+    /// profile scaled up would pass it: `hooked` × 2 is a PIP of 200°).
     fn finger(&self, i: usize, scale: f32) -> FingerAngles {
+        let curled = |k: usize| (self.curl[i][k] * scale).min(deg(FULL_FLEXION_DEG[k]));
         FingerAngles {
-            cmc: 0.0,
-            mcp: self.curl[0] * scale,
+            cmc: self.cupping[i],
+            mcp: curled(0),
             spread: self.spread[i],
-            pip: self.curl[1] * scale,
-            dip: self.curl[2] * scale,
+            pip: curled(1),
+            dip: curled(2),
         }
     }
 
     fn target(&self, scale: f32) -> Vec3 {
-        if let Some(point) = self.fixed_target {
-            return point;
+        match self.target {
+            ThumbTarget::Fixed(point) => return point,
+            ThumbTarget::Part(finger, part) => {
+                return finger_part_point(self.geometry, finger, &self.finger(finger, scale), part);
+            }
+            ThumbTarget::Tips => {}
         }
         let mut sum = Vec3::ZERO;
         let mut n = 0.0;
@@ -399,7 +539,7 @@ impl ContactProblem<'_> {
 
     fn residual(&self, x: &[f32; 5]) -> Vec3 {
         let thumb = ThumbAngles::from_array([x[0], x[1], x[2], x[3]]);
-        thumb_positions(&self.geometry.thumb, &thumb.local_rotations())[2] - self.target(x[4])
+        thumb_part_point(self.geometry, &thumb, self.thumb_part) - self.target(x[4])
     }
 
     fn clamp(&self, x: &mut [f32; 5]) {
@@ -412,8 +552,27 @@ impl ContactProblem<'_> {
     /// Damped least squares on the 3-D tip error with 5 unknowns (4 thumb angles + curl
     /// scale); the two redundant directions are pulled toward the preferred pose.
     fn solve(&self, preferred: ThumbAngles) -> (ThumbAngles, f32, f32) {
+        let mut best = self.solve_from(preferred, 1.0);
+        // A finger the thumb reaches only when it curls further (the ring finger of NGT
+        // HOE), or only when it curls less (NGT K's middle finger, bent at the knuckle), is
+        // not found from the table's curl: the solve stalls at the thumb's range. It starts
+        // again from the fingers curled as far as the scale goes each way.
+        for scale in CURL_SCALE_RANGE {
+            if best.2 < self.tolerance || !self.fingers.contains(&true) {
+                break;
+            }
+            let again = self.solve_from(preferred, scale);
+            if again.2 < best.2 {
+                best = again;
+            }
+        }
+        best
+    }
+
+    /// One solve, the curl scale starting (and pulled toward) `scale`.
+    fn solve_from(&self, preferred: ThumbAngles, scale: f32) -> (ThumbAngles, f32, f32) {
         let p = preferred.to_array();
-        let pref = [p[0], p[1], p[2], p[3], 1.0];
+        let pref = [p[0], p[1], p[2], p[3], scale];
         let mut x = pref;
         let mut r = self.residual(&x);
         let mut stalled = 0;

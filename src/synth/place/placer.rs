@@ -240,7 +240,22 @@ impl Placer {
         });
         let solved = request.and_then(|r| self.shapes.pose(side, &r, geometry));
         match solved {
-            Ok(pose) => pose,
+            Ok(pose) => {
+                if let Some(gap) = pose
+                    .contact_residual
+                    .filter(|g| *g > SHAPE_CONTACT_TOLERANCE)
+                {
+                    warnings.push(PlaceWarning::hand(
+                        WarningKind::ContactMissed,
+                        side,
+                        format!(
+                            "the handshape's thumb stops {:.0} mm from where it touches the fingers: this hand's joints go no further",
+                            gap * 1e3
+                        ),
+                    ));
+                }
+                pose
+            }
             Err(e) => {
                 warnings.push(PlaceWarning::hand(
                     WarningKind::Unsupported,
@@ -461,6 +476,12 @@ pub(super) fn move_kind_for_reach(body_contact: bool) -> WarningKind {
 /// How far beyond the bent arm's shortest reach a moved wrist is put (m): 15 mm, so that the
 /// clavicle's help and the swivel search need not bring the elbow to its flexion limit.
 const DEAD_ZONE_MARGIN: f32 = 0.015;
+
+/// A handshape's thumb contact (a pinch, a digit contact) further from its target than this
+/// (m) is reported: 2 mm, twice the touch accuracy the tests demand of contacts, so a thumb
+/// that the hand's ranges stop short (NGT K's thumb at the bent middle finger, 2.8 mm on the
+/// default hand) is said, and a solved one (< 0.05 mm) never is.
+const SHAPE_CONTACT_TOLERANCE: f32 = 2e-3;
 
 /// Steps of moving an unreachable place near the shoulder further forward (m): 2 cm, ten at
 /// most (20 cm, about a forearm's half length: beyond that the hand is no longer at the

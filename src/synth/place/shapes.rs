@@ -4,9 +4,11 @@
 
 use std::collections::HashMap;
 
-use crate::phonology::{BendCode, CeeOpening, HandConfig, Handshape, ThumbCode};
+use crate::phonology::{
+    BendCode, CeeOpening, Digits, FingerPart, HandConfig, Handshape, ThumbCode,
+};
 use crate::synth::handshape::{
-    FingerAngles, HandGeometry, HandPose, HandshapeError, HandshapeSpec, ThumbAngles,
+    DigitContact, FingerAngles, HandGeometry, HandPose, HandshapeError, HandshapeSpec, ThumbAngles,
     solve_handshape,
 };
 use crate::synth::side::Side;
@@ -62,6 +64,11 @@ struct SpecKey {
     selected: Option<[bool; 4]>,
     splay: Option<u32>,
     cee_opening: Option<CeeOpening>,
+    opposing: Option<[bool; 4]>,
+    exempted: [bool; 4],
+    contacts: [Option<DigitContact>; 2],
+    thumb_enclosed: bool,
+    thumb_part: Option<FingerPart>,
 }
 
 impl SpecKey {
@@ -74,6 +81,11 @@ impl SpecKey {
             selected: spec.selected,
             splay: spec.splay.map(f32::to_bits),
             cee_opening: spec.cee_opening,
+            opposing: spec.opposing,
+            exempted: spec.exempted,
+            contacts: spec.contacts,
+            thumb_enclosed: spec.thumb_enclosed,
+            thumb_part: spec.thumb_part,
         }
     }
 }
@@ -81,21 +93,56 @@ impl SpecKey {
 type ShapeKey = (Side, SpecKey, Option<SpecKey>);
 
 /// The `handconfig` attributes the handshape solver does not perform yet, by their SiGML
-/// names: reported, never dropped silently.
+/// names: reported, never dropped silently. A finger opposed to the thumb is performed on a
+/// pinch or cee of one finger (it names the thumb's partner), a digit contact when it names
+/// two different digits, the thumb's touching part when it touches something, an enclosed
+/// thumb on any shape but a pinch or cee.
 pub fn unperformed(config: &HandConfig) -> Vec<&'static str> {
+    let one_finger_pinch = matches!(
+        config.handshape,
+        Some(Handshape::Pinch12 | Handshape::Pinch12Open | Handshape::Cee12 | Handshape::Cee12Open)
+    );
+    let pinch = config.handshape.is_some_and(|h| {
+        h.is_cee()
+            || matches!(
+                h,
+                Handshape::Pinch12 | Handshape::Pinch12Open | Handshape::PinchAll
+            )
+    });
+    let unreadable = |pair: &Option<Digits>, part| {
+        pair.as_ref()
+            .is_some_and(|p| DigitContact::of(p, part).is_none())
+    };
+    let thumb_touches = [&config.contact_pair, &config.second_contact_pair]
+        .into_iter()
+        .flatten()
+        .any(|p| p.0.contains(&1));
     let mut out = Vec::new();
     let mut check = |present: bool, name: &'static str| {
         if present {
             out.push(name);
         }
     };
-    check(config.exempted_digits.is_some(), "exempteddigits");
-    check(config.contact_pair.is_some(), "contactpair");
-    check(config.second_contact_pair.is_some(), "second_contactpair");
+    check(
+        unreadable(&config.contact_pair, config.contact_kind),
+        "contactpair",
+    );
+    check(
+        unreadable(&config.second_contact_pair, config.second_contact_kind),
+        "second_contactpair",
+    );
     check(config.thumb_between.is_some(), "thumbbetween");
-    check(config.thumb_enclosed, "thumbenclosed");
-    check(config.thumb_contact.is_some(), "thumbcontact");
-    check(config.opposed_finger.is_some(), "opposedfinger");
+    // A pinch's thumb meets its fingers; it cannot also lie under them.
+    check(config.thumb_enclosed && pinch, "thumbenclosed");
+    // The part of the thumb that touches, with nothing for it to touch.
+    check(
+        config.thumb_contact.is_some() && !pinch && !thumb_touches,
+        "thumbcontact",
+    );
+    check(
+        config.opposed_finger.is_some() && !one_finger_pinch,
+        "opposedfinger",
+    );
     out
 }
 
@@ -167,6 +214,38 @@ fn halfway(a: &HandPose, b: &HandPose) -> HandPose {
 #[cfg(test)]
 mod tests {
     use super::*;
+
+    #[test]
+    fn only_what_the_solver_cannot_pose_is_reported() {
+        let performed = HandConfig {
+            handshape: Some(Handshape::Pinch12Open),
+            special_fingers: Some(Digits(vec![4])),
+            opposed_finger: Some(Digits(vec![4])),
+            contact_pair: Some(Digits(vec![1, 2])),
+            contact_kind: Some(FingerPart::Nail),
+            exempted_digits: Some(Digits(vec![3])),
+            thumb_contact: Some(FingerPart::Pad),
+            ..HandConfig::default()
+        };
+        assert!(unperformed(&performed).is_empty());
+        let not = HandConfig {
+            handshape: Some(Handshape::Flat),
+            opposed_finger: Some(Digits(vec![2])),
+            second_contact_pair: Some(Digits(vec![3, 3])),
+            thumb_contact: Some(FingerPart::Pad),
+            ..HandConfig::default()
+        };
+        assert_eq!(
+            unperformed(&not),
+            ["second_contactpair", "thumbcontact", "opposedfinger"]
+        );
+        let enclosed_pinch = HandConfig {
+            handshape: Some(Handshape::PinchAll),
+            thumb_enclosed: true,
+            ..HandConfig::default()
+        };
+        assert_eq!(unperformed(&enclosed_pinch), ["thumbenclosed"]);
+    }
 
     #[test]
     fn a_shape_is_solved_once_and_between_lies_half_way() {
