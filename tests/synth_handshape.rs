@@ -4,7 +4,7 @@
 use glam::Vec3;
 use signloom::phonology::{
     BEND_NAMES, BendCode, CeeOpening, Digits, FingerPart, HandConfig, Handshape as BaseForm,
-    ThumbCode,
+    ThumbBetween, ThumbCode,
 };
 use signloom::synth::Side;
 use signloom::synth::handshape::digits::{finger_part_point, thumb_part_point};
@@ -601,4 +601,43 @@ fn an_enclosed_thumb_lies_across_the_palm_under_the_fingers() {
         tip.z < g.fingers[0].mcp.z && tip.z > g.fingers[3].mcp.z,
         "within the hand"
     );
+}
+
+#[test]
+fn a_thumb_between_two_fingers_pokes_out_between_their_middle_joints() {
+    // The fig hand: a fist, the thumb between index and middle finger (HamNoSys `FINGER
+    // hambetween FINGER` after the thumb). The H-Anim thumb gets within 2 cm of the point
+    // between the two front knuckles, and says how far it stayed.
+    for g in [HandGeometry::hanim_default(), other_hand()] {
+        let fig = |between: &str| {
+            pose(
+                from_config(|c| {
+                    c.handshape = Some(BaseForm::Fist);
+                    c.thumb_between = Some(ThumbBetween::parse(between).unwrap());
+                }),
+                &g,
+            )
+        };
+        let across = pose(HandshapeSpec::base(BaseForm::Fist), &g);
+        for (between, a, b) in [("23", 0, 1), ("34", 1, 2)] {
+            let p = fig(between);
+            // Between the two middle joints (their radial skin points, 8 mm off the bone).
+            let knuckles = |p: &HandPose| {
+                let joint =
+                    |i: usize| finger_part_point(&g, i, &p.fingers[i], FingerPart::MidJoint);
+                joint(a).lerp(joint(b), 0.5)
+            };
+            let tip = p.tips(&g, Side::Right)[0];
+            let d = tip.distance(knuckles(&p));
+            let before = across.tips(&g, Side::Right)[0].distance(knuckles(&across));
+            assert!(
+                d < 0.025 && d < before - 0.01,
+                "{between}: {:.1} mm (across {:.1})",
+                d * 1e3,
+                before * 1e3
+            );
+            assert!(p.contact_residual.is_some());
+        }
+        assert!(fig("34").tips(&g, Side::Right)[0].z < fig("23").tips(&g, Side::Right)[0].z);
+    }
 }

@@ -384,6 +384,14 @@ pub fn solve_handshape(
         thumb = solved_thumb;
         fingers[finger] = contact.finger(finger, scale);
         contact_residual = Some(residual);
+    } else if let Some((a, b)) = spec.thumb_between {
+        // The thumb's tip pokes out between two fingers at their middle joints (the fig
+        // hand: a fist, the thumb between index and middle).
+        let target = thumb_between_target(geometry, &fingers, a, b);
+        let (solved_thumb, _, residual) =
+            fixed(ThumbTarget::Fixed(target), ACROSS_TOLERANCE).solve(thumb);
+        thumb = solved_thumb;
+        contact_residual = Some(residual);
     } else if spec.thumb_enclosed {
         let target = thumb_enclosed_target(geometry);
         thumb = fixed(ThumbTarget::Fixed(target), ACROSS_TOLERANCE)
@@ -471,6 +479,18 @@ fn thumb_across_target(
 fn thumb_enclosed_target(geometry: &HandGeometry) -> Vec3 {
     let [_, middle, ring, _] = &geometry.fingers;
     middle.mcp.lerp(ring.mcp, 0.5) + Vec3::X * THUMB_ENCLOSED_CLEARANCE
+}
+
+/// Where the tip of a thumb between fingers `a` and `b` (0 = index) is: between their middle
+/// joints as posed (in a fist, the front knuckles).
+fn thumb_between_target(
+    geometry: &HandGeometry,
+    fingers: &[FingerAngles; 4],
+    a: usize,
+    b: usize,
+) -> Vec3 {
+    let pip = |i: usize| finger_positions(&geometry.fingers[i], &fingers[i].local_rotations())[1];
+    pip(a).lerp(pip(b), 0.5)
 }
 
 /// What the thumb's touching part must meet.

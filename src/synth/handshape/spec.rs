@@ -4,8 +4,9 @@
 
 use thiserror::Error;
 
+use super::tables::selected_fingers;
 use crate::phonology::{
-    BendCode, CeeOpening, Digits, FingerPart, HandConfig, Handshape, ThumbCode,
+    BendCode, CeeOpening, Digits, FingerPart, HandConfig, Handshape, ThumbBetween, ThumbCode,
 };
 
 /// The twelve base forms a hand can take (every [`Handshape`] except `nondominant`, which
@@ -59,6 +60,9 @@ pub struct HandshapeSpec {
     /// The part of the thumb that touches in a pinch or a digit contact (`thumbcontact`);
     /// `None` = its tip.
     pub thumb_part: Option<FingerPart>,
+    /// The two fingers (0 = index … 3 = little) the thumb pokes out between
+    /// (`thumbbetween`; unspecified: the first two selected fingers, else index and middle).
+    pub thumb_between: Option<(usize, usize)>,
 }
 
 /// Two digits touching (`contactpair="13" contactkind="midjoint"`: the thumb at the middle
@@ -109,6 +113,26 @@ impl DigitContact {
     }
 }
 
+/// The two fingers a `thumbbetween` names: the two listed, else the first two selected, else
+/// index and middle. `None` for a list that does not name two fingers 2–5.
+pub fn fingers_between(between: &ThumbBetween, selected: [bool; 4]) -> Option<(usize, usize)> {
+    match between {
+        ThumbBetween::Fingers(digits) => match digits.0[..] {
+            [a, b] if a != b && (2..=5).contains(&a) && (2..=5).contains(&b) => {
+                Some((usize::from(a.min(b)) - 2, usize::from(a.max(b)) - 2))
+            }
+            _ => None,
+        },
+        ThumbBetween::Unspecified => {
+            let mut chosen = (0..4).filter(|&i| selected[i]);
+            match (chosen.next(), chosen.next()) {
+                (Some(a), Some(b)) => Some((a, b)),
+                _ => Some((0, 1)),
+            }
+        }
+    }
+}
+
 /// Fingers 2–5 of a digit list, as flags; the thumb (1) is left out.
 fn finger_flags(digits: &Digits) -> [bool; 4] {
     let mut flags = [false; 4];
@@ -136,6 +160,7 @@ impl HandshapeSpec {
             contacts: [None; 2],
             thumb_enclosed: false,
             thumb_part: None,
+            thumb_between: None,
         }
     }
 
@@ -187,6 +212,9 @@ impl HandshapeSpec {
             .map(|(pair, part)| pair.as_ref().and_then(|p| DigitContact::of(p, part))),
             thumb_enclosed: config.thumb_enclosed,
             thumb_part: config.thumb_contact,
+            thumb_between: config.thumb_between.as_ref().and_then(|between| {
+                fingers_between(between, selected.unwrap_or(selected_fingers(base)))
+            }),
         })
     }
 }

@@ -7,6 +7,7 @@ use std::collections::HashMap;
 use crate::phonology::{
     BendCode, CeeOpening, Digits, FingerPart, HandConfig, Handshape, ThumbCode,
 };
+use crate::synth::handshape::spec::fingers_between;
 use crate::synth::handshape::{
     DigitContact, FingerAngles, HandGeometry, HandPose, HandshapeError, HandshapeSpec, ThumbAngles,
     solve_handshape,
@@ -69,6 +70,7 @@ struct SpecKey {
     contacts: [Option<DigitContact>; 2],
     thumb_enclosed: bool,
     thumb_part: Option<FingerPart>,
+    thumb_between: Option<(usize, usize)>,
 }
 
 impl SpecKey {
@@ -86,6 +88,7 @@ impl SpecKey {
             contacts: spec.contacts,
             thumb_enclosed: spec.thumb_enclosed,
             thumb_part: spec.thumb_part,
+            thumb_between: spec.thumb_between,
         }
     }
 }
@@ -96,7 +99,7 @@ type ShapeKey = (Side, SpecKey, Option<SpecKey>);
 /// names: reported, never dropped silently. A finger opposed to the thumb is performed on a
 /// pinch or cee of one finger (it names the thumb's partner), a digit contact when it names
 /// two different digits, the thumb's touching part when it touches something, an enclosed
-/// thumb on any shape but a pinch or cee.
+/// thumb or a thumb between two fingers on any shape but a pinch or cee.
 pub fn unperformed(config: &HandConfig) -> Vec<&'static str> {
     let one_finger_pinch = matches!(
         config.handshape,
@@ -131,7 +134,13 @@ pub fn unperformed(config: &HandConfig) -> Vec<&'static str> {
         unreadable(&config.second_contact_pair, config.second_contact_kind),
         "second_contactpair",
     );
-    check(config.thumb_between.is_some(), "thumbbetween");
+    check(
+        config
+            .thumb_between
+            .as_ref()
+            .is_some_and(|b| pinch || fingers_between(b, [false; 4]).is_none()),
+        "thumbbetween",
+    );
     // A pinch's thumb meets its fingers; it cannot also lie under them.
     check(config.thumb_enclosed && pinch, "thumbenclosed");
     // The part of the thumb that touches, with nothing for it to touch.
@@ -214,6 +223,7 @@ fn halfway(a: &HandPose, b: &HandPose) -> HandPose {
 #[cfg(test)]
 mod tests {
     use super::*;
+    use crate::phonology::ThumbBetween;
 
     #[test]
     fn only_what_the_solver_cannot_pose_is_reported() {
@@ -242,9 +252,19 @@ mod tests {
         let enclosed_pinch = HandConfig {
             handshape: Some(Handshape::PinchAll),
             thumb_enclosed: true,
+            thumb_between: Some(ThumbBetween::Unspecified),
             ..HandConfig::default()
         };
-        assert_eq!(unperformed(&enclosed_pinch), ["thumbenclosed"]);
+        assert_eq!(
+            unperformed(&enclosed_pinch),
+            ["thumbbetween", "thumbenclosed"]
+        );
+        let fig = HandConfig {
+            handshape: Some(Handshape::Fist),
+            thumb_between: Some(ThumbBetween::Fingers(Digits(vec![2, 3]))),
+            ..HandConfig::default()
+        };
+        assert!(unperformed(&fig).is_empty());
     }
 
     #[test]
