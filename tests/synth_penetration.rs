@@ -218,6 +218,18 @@ fn a_hand_whose_arm_cannot_clear_the_body_is_placed_further_forward() {
 /// motion, NGT ALWEER's right hand went 71 / 72 mm into the old jaw–cranium capsule
 /// (default / compact avatar) and HERFST's 79 / 76 mm; before the head's, 27 / 25 mm and
 /// 5.5 / 8.6 mm into the head's solids.
+/// The palm between the wrist and the notated part keeps out of the torso as they do
+/// (`synth::torso_zone`). Before, with only the wrist and the part kept out, NGT AUGUSTUS's
+/// right hand went 45 mm into the torso, BEHA's two hands 30 mm, KNIPPEN's 24, PAPA's 22 (60 fps,
+/// ambient motion on, default avatar).
+#[test]
+fn the_palm_keeps_out_of_the_torso_as_the_wrist_and_the_part_do() {
+    assert_apart(
+        &["AUGUSTUS", "BEHA", "KNIPPEN", "PAPA"],
+        BodyPair::HandTorso,
+    );
+}
+
 #[test]
 fn a_hand_passing_the_neck_goes_round_in_front_of_it() {
     assert_hands_out_of_the_head(&["ALWEER", "HERFST"]);

@@ -20,6 +20,7 @@ pub mod rig;
 pub mod rotation;
 pub mod side;
 pub mod time_course;
+pub mod torso_zone;
 
 pub use animation::{Animation, SignTiming, SynthWarning, TargetMark, WarningKind};
 pub use controller::{

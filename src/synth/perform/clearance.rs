@@ -25,7 +25,9 @@
 //! fingers went 70–84 mm into the chin. So the wrist also keeps out of the avatar's neck
 //! capsule, grown alike, with the same target allowances, pushed round it along its normal
 //! at the wrist. And the hand itself keeps out of the head's solids (`synth::head_zone`), with
-//! the same allowances, pushed along the head's normal at the hand.
+//! the same allowances, pushed along the head's normal at the hand, and its palm out of the
+//! torso proxy (`synth::torso_zone`): the wrist and the part were kept out, the fist between
+//! them was not.
 
 use std::cell::OnceCell;
 
@@ -38,6 +40,7 @@ use super::timeline::HandTimeline;
 use crate::synth::arm::ArmPose;
 use crate::synth::head_zone::{HandAt, HeadZone};
 use crate::synth::place::hand_point::PointRequest;
+use crate::synth::torso_zone::TorsoZone;
 
 /// After a hand's last target moment its depth is allowed this long (s), as the hand holds
 /// there, and then fades out over [`FADE`]: a hold is part of the target.
@@ -85,6 +88,16 @@ impl Zone for HeadZone {
     }
     fn push_out(&self, hand: &HandAt, out: Vec3, allowed: f32) -> Vec3 {
         HeadZone::push_out(self, hand, out, allowed)
+    }
+}
+
+impl Zone for TorsoZone {
+    type Kept = HandAt;
+    fn outward(&self, hand: &HandAt) -> Vec3 {
+        TorsoZone::outward(self, hand)
+    }
+    fn push_out(&self, hand: &HandAt, out: Vec3, allowed: f32) -> Vec3 {
+        TorsoZone::push_out(self, hand, out, allowed)
     }
 }
 
@@ -217,6 +230,8 @@ pub struct Zones {
     pub neck: Option<KeepOut>,
     /// The head's solids, for the hand.
     pub head: Option<HeadZone>,
+    /// The torso proxy, for the hand (its palm's capsule).
+    pub torso: Option<TorsoZone>,
 }
 
 /// One hand's clearances: the wrist out of the zones its end of the forearm needs around
@@ -227,6 +242,7 @@ pub struct HandClearance {
     part: Clearance<KeepOut>,
     neck: Clearance<KeepOut>,
     head: Clearance<HeadZone>,
+    torso: Clearance<TorsoZone>,
 }
 
 impl HandClearance {
@@ -290,6 +306,17 @@ impl HandClearance {
             }
             planned.max(zone.depth(&solved(target)))
         };
+        // And for the palm in the torso.
+        let palm_depth = |zone: &TorsoZone, target: &TargetMoment| {
+            let planned = zone.depth(&HandAt {
+                wrist: target.reference.wrist,
+                rotation: target.reference.rotation,
+            });
+            if zone.out_of_reach(target.part, target.hand_point.length()) {
+                return planned;
+            }
+            planned.max(zone.depth(&solved(target)))
+        };
         HandClearance {
             wrist: Clearance::along_targets(zones.wrist, &targets, wrist_depth),
             neck: Clearance::radial(zones.neck, &targets, wrist_depth),
@@ -297,6 +324,7 @@ impl HandClearance {
                 zone.depth(target.part)
             }),
             head: Clearance::radial(zones.head, &targets, hand_depth),
+            torso: Clearance::radial(zones.torso, &targets, palm_depth),
         }
     }
 
@@ -320,6 +348,11 @@ impl HandClearance {
             rotation: planned.hand_rotation,
         };
         request.target += self.head.push(t, &hand);
+        let hand = HandAt {
+            wrist: wrist + moved(&request),
+            rotation: planned.hand_rotation,
+        };
+        request.target += self.torso.push(t, &hand);
         let mut arm = solve(&request);
         for _ in 0..SOLVED_PUSH_ROUNDS {
             let push = self.push_arm(t, &arm);
@@ -338,6 +371,7 @@ impl HandClearance {
         self.wrist.push(t, &arm.wrist)
             + self.neck.push(t, &arm.wrist)
             + self.head.push(t, &HandAt::of(arm))
+            + self.torso.push(t, &HandAt::of(arm))
     }
 }
 

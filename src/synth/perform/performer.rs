@@ -30,6 +30,7 @@ use crate::synth::head_zone::HeadZone;
 use crate::synth::place::Placer;
 use crate::synth::place::hand_point::{PointRequest, place_hand_point_from};
 use crate::synth::rig::{RigError, arm_environment, arm_rig};
+use crate::synth::torso_zone::TorsoZone;
 
 /// Elbow flexion of the rest pose (radians, 25°): arms hanging with the forearms a little
 /// forward, hands relaxed in front of the thighs — the usual waiting posture of a signer
@@ -60,6 +61,8 @@ pub struct PerformerHand {
     pub joints: ArmJoints,
     /// The head as this hand keeps out of it (none: the body has no head solids).
     pub head: Option<HeadZone>,
+    /// The torso proxy the hand keeps out of (its palm's capsule).
+    pub torso: Option<TorsoZone>,
 }
 
 /// A reusable performer for one avatar: the editor keeps one and calls
@@ -77,6 +80,7 @@ pub struct Performer {
 impl Performer {
     /// A performer for `avatar`; fails when the skeleton lacks a joint the arms or hands need.
     pub fn new(avatar: &Avatar) -> Result<Performer, RigError> {
+        let environment = arm_environment(avatar);
         let hand = |side: Side| -> Result<PerformerHand, RigError> {
             let rig = arm_rig(avatar, side)?;
             let chain = HandChain::new(avatar, side)?;
@@ -103,11 +107,15 @@ impl Performer {
                 rest,
                 joints: ArmJoints::new(avatar, side)?,
                 head: HeadZone::new(avatar, side)?,
+                torso: environment
+                    .torso
+                    .map(|torso| TorsoZone::new(avatar, side, torso))
+                    .transpose()?,
             })
         };
         Ok(Performer {
             hands: [hand(Side::Left)?, hand(Side::Right)?],
-            environment: arm_environment(avatar),
+            environment,
             sizes: Sizes::of(avatar),
             placers: [None, None],
             avatar: avatar.clone(),
@@ -278,6 +286,7 @@ impl Performer {
                     part: self.part_keep_out(),
                     neck: self.neck_keep_out(k),
                     head: hand.head.clone(),
+                    torso: hand.torso.clone(),
                 },
                 &hand.chain,
                 score.hand(hand.side),

@@ -1,0 +1,126 @@
+//! The torso as the hand keeps out of it. The wrist keeps out of the torso proxy grown by
+//! the forearm's radius, and the notated hand part out of the proxy itself
+//! (`perform/clearance.rs`), but the palm between them did not: a fingertip part is a hand's
+//! length from the wrist, and a fist held in front of the wrist passed through the chest on
+//! the way between two places (NGT KAST, 44 mm) or down to rest across the body (TEL_5, 109
+//! mm). So the palm's capsule, wrist to knuckles, the one the metrics measure, keeps out of
+//! the proxy too, with its target moments' allowances, pushed along the normal between the
+//! two capsules' closest points. Both are capsules, so each frame's check is one closest-point
+//! computation between two segments.
+
+use glam::Vec3;
+
+use crate::avatar::{Avatar, Side};
+use crate::metrics::Capsule;
+use crate::metrics::body::HandAxis;
+use crate::metrics::capsule::closest_points_on_segments;
+use crate::synth::head_zone::HandAt;
+use crate::synth::rig::RigError;
+
+/// Rounds of "move out by what is still too deep" in [`TorsoZone::push_out`]: a move along
+/// the normal at the closest points takes the hand out by as much unless the closest point
+/// slides round the proxy's end; a second round corrects that.
+const PUSH_ROUNDS: usize = 2;
+/// A hand within this (m) of its allowed depth is out: 0.5 mm.
+const PUSH_TOLERANCE: f32 = 5e-4;
+
+/// The torso proxy and one hand's palm capsule.
+#[derive(Clone, Debug, PartialEq)]
+pub struct TorsoZone {
+    torso: Capsule,
+    hand: HandAxis,
+}
+
+impl TorsoZone {
+    /// The zone the hand on `side` of `avatar` keeps out of round `torso` (the proxy the
+    /// arm's IK keeps clear of and the metrics measure the hand against).
+    pub fn new(avatar: &Avatar, side: Side, torso: Capsule) -> Result<TorsoZone, RigError> {
+        Ok(TorsoZone {
+            torso,
+            hand: HandAxis::of(avatar, side)?,
+        })
+    }
+
+    /// How deep `hand` is in the torso (m; ≤ 0 apart: the gap) and the outward normal at
+    /// its deepest point.
+    fn deepest(&self, hand: &HandAt) -> (f32, Vec3) {
+        let palm = self.hand.capsule(hand.wrist, hand.rotation);
+        let closest = closest_points_on_segments(self.torso.a, self.torso.b, palm.a, palm.b);
+        let out = (closest.on_second - closest.on_first).normalize_or(Vec3::Z);
+        (self.torso.radius + palm.radius - closest.distance, out)
+    }
+
+    /// Whether every hand whose notated part is at `part`, `reach` (m) from its wrist, is
+    /// clear of the torso.
+    pub fn out_of_reach(&self, part: Vec3, reach: f32) -> bool {
+        let reach = reach + self.hand.knuckles.length() + self.hand.radius;
+        self.torso.point_distance(part) > reach
+    }
+
+    /// How deep `hand` is in the torso (m; 0 when clear).
+    pub fn depth(&self, hand: &HandAt) -> f32 {
+        self.deepest(hand).0.max(0.0)
+    }
+
+    /// The torso's outward normal at the hand's deepest point.
+    pub fn outward(&self, hand: &HandAt) -> Vec3 {
+        self.deepest(hand).1
+    }
+
+    /// The move along `out` (a unit vector) that brings `hand` no deeper into the torso than
+    /// `allowed` (m); zero when it is not deeper.
+    pub fn push_out(&self, hand: &HandAt, out: Vec3, allowed: f32) -> Vec3 {
+        let allowed = allowed.max(0.0);
+        let mut moved = 0.0;
+        for _ in 0..PUSH_ROUNDS {
+            let at = HandAt {
+                wrist: hand.wrist + out * moved,
+                ..*hand
+            };
+            let excess = self.depth(&at) - allowed;
+            if excess <= PUSH_TOLERANCE {
+                break;
+            }
+            moved += excess;
+        }
+        out * moved
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::avatar::default_avatar;
+    use glam::Quat;
+
+    #[test]
+    fn a_palm_in_the_chest_is_moved_out_to_the_allowed_depth() {
+        let avatar = default_avatar();
+        let torso = Capsule::new(Vec3::new(0.0, 1.0, 0.0), Vec3::new(0.0, 1.4, 0.0), 0.12);
+        let zone = TorsoZone::new(&avatar, Side::Right, torso).unwrap();
+        // A hand pointing down in front of the chest, its palm's capsule 20 mm into it.
+        let wrist = Vec3::new(0.0, 1.3, 0.12 + zone.hand.radius - 0.02);
+        let hand = HandAt {
+            wrist,
+            rotation: Quat::from_rotation_arc(zone.hand.knuckles.normalize(), Vec3::NEG_Y),
+        };
+        assert!(
+            (zone.depth(&hand) - 0.02).abs() < 1e-3,
+            "{}",
+            zone.depth(&hand)
+        );
+        let out = zone.outward(&hand);
+        assert!(out.z > 0.99, "{out}");
+        for allowed in [0.0, 0.005] {
+            let push = zone.push_out(&hand, out, allowed);
+            let moved = HandAt {
+                wrist: hand.wrist + push,
+                ..hand
+            };
+            assert!((zone.depth(&moved) - allowed).abs() < 1e-3);
+        }
+        assert_eq!(zone.push_out(&hand, out, 0.03), Vec3::ZERO);
+        assert!(zone.out_of_reach(Vec3::new(0.0, 1.3, 0.6), 0.1));
+        assert!(!zone.out_of_reach(wrist, 0.1));
+    }
+}
