@@ -1,8 +1,8 @@
 //! Synthesis kernels: one controller step, one rotation-channel step, one arm IK solve,
-//! one handshape solve (plain, and a pinch whose thumb is solved onto the finger); the
-//! static-posture layer: resolving a sign's posture and re-solving its arm along a path; the
-//! performer on a typical sign, and sampling its animation; the metrics report of that sign
-//! and its json and BVH export.
+//! one handshape solve (plain, a pinch whose thumb is solved onto the finger, a digit contact
+//! the thumb cannot quite reach); the static-posture layer: resolving a sign's posture and
+//! re-solving its arm along a path; the performer on a typical sign, and sampling its
+//! animation; the metrics report of that sign and its json and BVH export.
 
 use std::hint::black_box;
 
@@ -13,12 +13,12 @@ use signloom::export::{PositionsDocument, write_bvh};
 use signloom::metrics::{Capsule, report};
 use signloom::notation::names::from_names;
 use signloom::notation::parse;
-use signloom::phonology::Handshape as BaseForm;
 use signloom::phonology::lower_parsed_located;
+use signloom::phonology::{BendCode, FingerPart, Handshape as BaseForm};
 use signloom::synth::arm::{
     ArmEnvironment, ArmLengths, ArmRequest, ArmRig, BodyAxes, HandRestAxes, RestArm, solve_arm,
 };
-use signloom::synth::handshape::{HandGeometry, HandshapeSpec, solve_handshape};
+use signloom::synth::handshape::{DigitContact, HandGeometry, HandshapeSpec, solve_handshape};
 use signloom::synth::perform::{PerformOptions, Performer, SignInput};
 use signloom::synth::{ControllerParams, RotationChannel, Side, VectorState};
 
@@ -109,6 +109,21 @@ fn bench(c: &mut Criterion) {
         let spec = HandshapeSpec::base(BaseForm::Pinch12);
         b.iter(|| black_box(solve_handshape(black_box(&spec), &geometry)))
     });
+    // NGT K: the thumb to the middle joint of a middle finger bent at the knuckle, which the
+    // H-Anim thumb does not quite reach: the contact solve's three starts all run.
+    c.bench_function(
+        "handshape K (digit contact out of reach, three starts)",
+        |b| {
+            let mut spec = HandshapeSpec::base(BaseForm::Finger23Spread);
+            spec.digit_bends[2] = Some(BendCode::from_units([4, 0, 0]));
+            spec.contacts[0] = Some(DigitContact {
+                first: 1,
+                second: 3,
+                part: FingerPart::MidJoint,
+            });
+            b.iter(|| black_box(solve_handshape(black_box(&spec), &geometry)))
+        },
+    );
 }
 
 /// The performer on a typical sign and on a sign at the face, from HamNoSys text to frames,
