@@ -641,3 +641,75 @@ fn a_thumb_between_two_fingers_pokes_out_between_their_middle_joints() {
         assert!(fig("34").tips(&g, Side::Right)[0].z < fig("23").tips(&g, Side::Right)[0].z);
     }
 }
+
+/// Every digit contact (each pair of digits with each part), on every base form with and
+/// without a bend, every one-finger pinch of each finger, and a thumb between each pair of
+/// fingers: finite, mirrored, and inside the avatar's own joint limits on both avatars.
+#[test]
+fn every_digit_contact_and_pinch_partner_stays_finite_and_within_the_limits() {
+    use signloom::avatar::AvatarLibrary;
+    use signloom::synth::handshape::{DIGIT_JOINTS, DigitContact};
+    use signloom::synth::rig::hand_geometry;
+    let tolerance = 1f32.to_radians();
+    let parts = [
+        FingerPart::Tip,
+        FingerPart::Nail,
+        FingerPart::Pad,
+        FingerPart::MidJoint,
+        FingerPart::Base,
+        FingerPart::Side,
+    ];
+    let mut specs = Vec::new();
+    for base in BASE_FORMS {
+        for bend_name in [None, Some("dblhooked")] {
+            for first in 1..=5u8 {
+                for second in (1..=5u8).filter(|s| *s != first) {
+                    for part in parts {
+                        let mut s = HandshapeSpec::base(base);
+                        s.bend = bend_name.map(bend);
+                        s.contacts[0] = Some(DigitContact {
+                            first,
+                            second,
+                            part,
+                        });
+                        specs.push(s);
+                    }
+                }
+            }
+            for finger in 0..4 {
+                let mut s = HandshapeSpec::base(base);
+                s.bend = bend_name.map(bend);
+                let mut partners = [false; 4];
+                partners[finger] = true;
+                s.opposing = Some(partners);
+                s.thumb_between = Some((finger.min(2), finger.min(2) + 1));
+                s.thumb_enclosed = finger == 3;
+                specs.push(s);
+            }
+        }
+    }
+    let library = AvatarLibrary::standard();
+    for name in ["default", "compact"] {
+        let avatar = library.load(Some(name)).expect("built-in avatar").1.avatar;
+        for side in [Side::Left, Side::Right] {
+            let g = hand_geometry(&avatar, side).unwrap();
+            for spec in &specs {
+                let p = pose(spec.clone(), &g);
+                assert!(p.tips(&g, side).iter().all(|t| t.is_finite()), "{spec:?}");
+                for (joint, q) in DIGIT_JOINTS.iter().zip(p.joint_rotations(side)) {
+                    assert!(q.is_finite() && q.is_normalized(), "{spec:?}");
+                    let id = avatar
+                        .skeleton
+                        .joint(&format!("{}{joint}", side.prefix()))
+                        .unwrap();
+                    let excess = avatar.skeleton.get(id).limits.excess(q);
+                    assert!(
+                        excess <= tolerance,
+                        "{name} {side:?} {joint} {:.1}° past its limits: {spec:?}",
+                        excess.to_degrees()
+                    );
+                }
+            }
+        }
+    }
+}

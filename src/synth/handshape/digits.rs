@@ -7,6 +7,7 @@ use glam::{Quat, Vec3};
 
 use super::geometry::{FingerGeometry, HandGeometry, ThumbGeometry};
 use super::solve::{FingerAngles, ThumbAngles};
+use super::tables::FULL_FLEXION_DEG;
 use crate::phonology::FingerPart;
 
 /// Half a finger's thickness (m): the skin lies this far from the bone's line, palmar and
@@ -92,8 +93,8 @@ pub fn thumb_part_point(geometry: &HandGeometry, angles: &ThumbAngles, part: Fin
 /// with `nail` the first crosses over the back of the second (NGT R: the index over the
 /// middle finger), with `pad` over its palmar side; with any other part they lie side by
 /// side, touching. Each finger turns at its knuckle only (spread, and for a crossing the
-/// lower finger a little more flexion so the other passes over it); the avatar's cone
-/// limits the spread afterwards like every finger's.
+/// lower finger a little more flexion so the other passes over it, up to its full flexion);
+/// the avatar's cone limits the spread afterwards like every finger's.
 pub fn bring_together(
     geometry: &HandGeometry,
     fingers: &mut [FingerAngles; 4],
@@ -131,6 +132,8 @@ pub fn bring_together(
         } else {
             tip_b.distance(mcp_b)
         };
-        fingers[under].mcp += turn(2.0 * FINGER_HALF_THICKNESS, length);
+        let full = FULL_FLEXION_DEG[0].to_radians();
+        fingers[under].mcp =
+            (fingers[under].mcp + turn(2.0 * FINGER_HALF_THICKNESS, length)).min(full);
     }
 }
