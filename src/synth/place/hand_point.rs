@@ -22,7 +22,7 @@
 
 use glam::{Quat, Vec3};
 
-use super::point_reach::reach_point;
+use super::point_reach::{HeldWrist, reach_point};
 use crate::synth::arm::solve::ORIENTATION_TOLERANCE;
 use crate::synth::arm::{
     ArmEnvironment, ArmPose, ArmRig, WristReach, solve_reach, split_hand_rotation,
@@ -218,7 +218,7 @@ pub fn place_hand_point_from(
     let untwisted = |arm: &ArmPose| {
         (arm.forearm_rotation * rig.hand_rest.twist(arm.pronation).conjugate()).normalize()
     };
-    let place = |held: Quat, near: &ArmPose| {
+    let place = |held: &HeldWrist, near: &ArmPose| {
         reach_point(
             rig,
             environment,
@@ -231,12 +231,7 @@ pub fn place_hand_point_from(
     // Along a path, the previous frame's wrist angles usually still place the point: tried
     // first when the wrist could not reach the wanted rotation there (one solve), after the
     // plain solve otherwise.
-    let held_from = |previous: &ArmPose| {
-        place(
-            untwisted(previous).conjugate() * previous.hand_rotation,
-            previous,
-        )
-    };
+    let held_from = |previous: &ArmPose| place(&HeldWrist::of(previous, &rig.hand_rest), previous);
     let previous_held = warm.filter(|arm| arm.orientation_error > ORIENTATION_TOLERANCE);
     if let Some(previous) = previous_held {
         let arm = held_from(previous);
@@ -272,8 +267,8 @@ pub fn place_hand_point_from(
     // Candidate held rotations: what the first solve reached, the same forearm twist with
     // the wrist straight, and the hand in line with the forearm. The one that places the
     // point and turns the hand closest to the wanted rotation is refined.
-    let reached = untwisted(&first).conjugate() * first.hand_rotation;
-    let twist_only = rig.hand_rest.twist(first.pronation);
+    let reached = HeldWrist::of(&first, &rig.hand_rest);
+    let twist_only = HeldWrist::twisted(first.pronation, &rig.hand_rest);
     // Nothing is better than a placement that reaches within the margin with the hand
     // within the margin of the wanted rotation (`better`'s costs are never negative), so
     // the search ends there, on exactly what the whole search would choose; and the
@@ -285,14 +280,14 @@ pub fn place_hand_point_from(
     let candidates = [
         (reached, ORIENTATION_MARGIN),
         (twist_only, ALTERNATIVES_BEYOND),
-        (Quat::IDENTITY, ALTERNATIVES_BEYOND),
+        (HeldWrist::twisted(0.0, &rig.hand_rest), ALTERNATIVES_BEYOND),
     ];
     let mut best = first;
     for (held, enough) in candidates {
         if within(&best, enough) {
             break;
         }
-        let arm = place(held, &first);
+        let arm = place(&held, &first);
         if better(&arm, &best) {
             best = arm;
         }
@@ -302,15 +297,24 @@ pub fn place_hand_point_from(
             break;
         }
         let forearm = untwisted(&best);
-        let reachable = split_hand_rotation(forearm, hand_rotation, &rig.hand_rest).achieved;
-        let held = forearm.conjugate() * reachable;
+        let split = split_hand_rotation(forearm, hand_rotation, &rig.hand_rest);
+        let held = HeldWrist {
+            rotation: forearm.conjugate() * split.achieved,
+            pronation: split.pronation,
+            flexion: split.flexion,
+            deviation: split.deviation,
+        };
         // A held rotation turned less than the margin moves the hand about as little, so it
         // cannot turn it the margin closer: 97.5 % of rounds over the corpora were placed
         // only to be rejected.
-        if held.angle_between(forearm.conjugate() * best.hand_rotation) < ORIENTATION_MARGIN {
+        if held
+            .rotation
+            .angle_between(forearm.conjugate() * best.hand_rotation)
+            < ORIENTATION_MARGIN
+        {
             break;
         }
-        let arm = place(held, &best);
+        let arm = place(&held, &best);
         if !better(&arm, &best) {
             break;
         }

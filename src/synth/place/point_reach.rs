@@ -16,19 +16,60 @@ use super::hand_point::PointRequest;
 use crate::numeric::atan2;
 use crate::synth::arm::swivel::SwivelConstraints;
 use crate::synth::arm::{
-    ArmEnvironment, ArmLengths, ArmPose, ArmRig, ElbowCircle, RestArm, choose_swivel,
-    clavicle_help, preferred_swivel, split_hand_rotation,
+    ArmEnvironment, ArmLengths, ArmPose, ArmRig, ElbowCircle, HandRestAxes, RestArm, choose_swivel,
+    clavicle_help, preferred_swivel,
 };
 
+/// The hand held relative to the untwisted forearm (`hand = forearm · rotation`), with the
+/// forearm twist and wrist angles that make it, all within the avatar's limits: what a wrist
+/// split or a solved arm gave. Held, the angles do not change with the forearm, so the arm
+/// placed with them needs no split of its own (it was 7 % of a typical sign's instructions,
+/// re-deriving the angles the held rotation was made of).
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct HeldWrist {
+    /// The hand's rotation relative to the untwisted forearm.
+    pub rotation: Quat,
+    /// Forearm pronation (+) / supination (−), radians.
+    pub pronation: f32,
+    /// Wrist palmar flexion (+) / extension (−), radians.
+    pub flexion: f32,
+    /// Wrist radial (+) / ulnar (−) deviation, radians.
+    pub deviation: f32,
+}
+
+impl HeldWrist {
+    /// The wrist angles of a solved `arm`, held.
+    pub fn of(arm: &ArmPose, rest: &HandRestAxes) -> HeldWrist {
+        let untwisted = (arm.forearm_rotation * rest.twist(arm.pronation).conjugate()).normalize();
+        HeldWrist {
+            rotation: untwisted.conjugate() * arm.hand_rotation,
+            pronation: arm.pronation,
+            flexion: arm.wrist_flexion,
+            deviation: arm.wrist_deviation,
+        }
+    }
+
+    /// The forearm twisted by `pronation`, the wrist straight.
+    pub fn twisted(pronation: f32, rest: &HandRestAxes) -> HeldWrist {
+        HeldWrist {
+            rotation: rest.twist(pronation),
+            pronation,
+            flexion: 0.0,
+            deviation: 0.0,
+        }
+    }
+}
+
 /// Solve `rig` so that `request.hand_point` (wrist-relative, hand rest frame) is at
-/// `request.target` with the hand held at `held` relative to the untwisted forearm
-/// (`hand = forearm · held`), the elbow as near `elbow_hint` as it can be (else at the
-/// seed's swivel plus `request.swivel_offset`); `flexion_hint` picks between two elbow
-/// flexions that give the same distance (the nearer one). The reported orientation error is against `request.hand_rotation`.
+/// `request.target` with the hand held at `held` relative to the untwisted forearm, the
+/// elbow as near `elbow_hint` as it can be (else at the seed's swivel plus
+/// `request.swivel_offset`); `flexion_hint` picks between two elbow flexions that give the
+/// same distance (the nearer one). The reported orientation error is against
+/// `request.hand_rotation`.
 pub fn reach_point(
     rig: &ArmRig,
     environment: &ArmEnvironment,
-    held: Quat,
+    held: &HeldWrist,
     request: &PointRequest,
     flexion_hint: f32,
     elbow_hint: Vec3,
@@ -47,7 +88,7 @@ pub fn reach_point(
     let l1 = rig.lengths.upper_arm;
     // The hand point in the untwisted forearm's rest frame, from the elbow: the second
     // "bone", flexing about the elbow's own hinge like the forearm does.
-    let q = rig.rest.forearm_axis * rig.lengths.forearm + held * hand_point;
+    let q = rig.rest.forearm_axis * rig.lengths.forearm + held.rotation * hand_point;
     let effective = ArmLengths {
         upper_arm: l1,
         forearm: q.length(),
@@ -119,7 +160,7 @@ pub fn reach_point(
     let forearm = solved.forearm_rotation;
     let elbow = solved.elbow;
     let wrist = elbow + forearm * (rig.rest.forearm_axis * rig.lengths.forearm);
-    let split = split_hand_rotation(forearm, forearm * held, &rig.hand_rest);
+    let hand = (forearm * held.rotation).normalize();
     ArmPose {
         clavicle_rotation: help.rotation,
         shoulder,
@@ -127,14 +168,14 @@ pub fn reach_point(
         wrist,
         shoulder_rotation: solved.shoulder_rotation,
         elbow_flexion: theta,
-        forearm_rotation: (forearm * split.twist_rotation).normalize(),
-        hand_rotation: split.achieved,
-        pronation: split.pronation,
-        wrist_flexion: split.flexion,
-        wrist_deviation: split.deviation,
+        forearm_rotation: (forearm * rig.hand_rest.twist(held.pronation)).normalize(),
+        hand_rotation: hand,
+        pronation: held.pronation,
+        wrist_flexion: held.flexion,
+        wrist_deviation: held.deviation,
         swivel: choice.swivel,
-        shortfall: (wrist + split.achieved * hand_point).distance(target),
-        orientation_error: split.achieved.angle_between(wanted),
+        shortfall: (wrist + hand * hand_point).distance(target),
+        orientation_error: hand.angle_between(wanted),
         constraints_violated: choice.infeasible,
     }
 }
