@@ -42,6 +42,33 @@ impl HandAt {
             rotation: arm.hand_rotation,
         }
     }
+
+    /// The move along `out` (a unit vector) that brings this hand no deeper than `allowed`
+    /// (m) by `depth`, in up to `rounds` moves by what is still too deep: zero when it is
+    /// not deeper. Moving along the normal at the deepest point takes the hand out by as
+    /// much, so a round is exact until the deepest point slides round a curved surface.
+    pub fn pushed_out(
+        &self,
+        out: Vec3,
+        allowed: f32,
+        rounds: usize,
+        depth: impl Fn(&HandAt) -> f32,
+    ) -> Vec3 {
+        let allowed = allowed.max(0.0);
+        let mut moved = 0.0;
+        for _ in 0..rounds {
+            let at = HandAt {
+                wrist: self.wrist + out * moved,
+                ..*self
+            };
+            let excess = depth(&at) - allowed;
+            if excess <= PUSH_TOLERANCE {
+                break;
+            }
+            moved += excess;
+        }
+        out * moved
+    }
 }
 
 /// The head's solids and one hand's proxy.
@@ -137,23 +164,9 @@ impl HeadZone {
     }
 
     /// The move along `out` (a unit vector) that brings `hand` no deeper into the head than
-    /// `allowed` (m); zero when it is not deeper. Moving along the normal at the deepest
-    /// point takes the hand out by as much, so each round moves by what is still too deep.
+    /// `allowed` (m); zero when it is not deeper.
     pub fn push_out(&self, hand: &HandAt, out: Vec3, allowed: f32) -> Vec3 {
-        let allowed = allowed.max(0.0);
-        let mut moved = 0.0;
-        for _ in 0..PUSH_ROUNDS {
-            let at = HandAt {
-                wrist: hand.wrist + out * moved,
-                ..*hand
-            };
-            let excess = self.depth(&at) - allowed;
-            if excess <= PUSH_TOLERANCE {
-                break;
-            }
-            moved += excess;
-        }
-        out * moved
+        hand.pushed_out(out, allowed, PUSH_ROUNDS, |at| self.depth(at))
     }
 }
 

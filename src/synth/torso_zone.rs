@@ -21,8 +21,6 @@ use crate::synth::rig::RigError;
 /// the normal at the closest points takes the hand out by as much unless the closest point
 /// slides round the proxy's end; a second round corrects that.
 const PUSH_ROUNDS: usize = 2;
-/// A hand within this (m) of its allowed depth is out: 0.5 mm.
-const PUSH_TOLERANCE: f32 = 5e-4;
 
 /// The torso proxy and one hand's palm capsule.
 #[derive(Clone, Debug, PartialEq)]
@@ -70,20 +68,7 @@ impl TorsoZone {
     /// The move along `out` (a unit vector) that brings `hand` no deeper into the torso than
     /// `allowed` (m); zero when it is not deeper.
     pub fn push_out(&self, hand: &HandAt, out: Vec3, allowed: f32) -> Vec3 {
-        let allowed = allowed.max(0.0);
-        let mut moved = 0.0;
-        for _ in 0..PUSH_ROUNDS {
-            let at = HandAt {
-                wrist: hand.wrist + out * moved,
-                ..*hand
-            };
-            let excess = self.depth(&at) - allowed;
-            if excess <= PUSH_TOLERANCE {
-                break;
-            }
-            moved += excess;
-        }
-        out * moved
+        hand.pushed_out(out, allowed, PUSH_ROUNDS, |at| self.depth(at))
     }
 }
 

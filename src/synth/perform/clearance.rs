@@ -210,6 +210,50 @@ impl<Z: Zone> Clearance<Z> {
     }
 }
 
+/// A zone a whole hand keeps out of: the head's solids, the torso for the palm.
+trait HandZone {
+    /// How deep `hand` is in it (m; 0 when clear).
+    fn hand_depth(&self, hand: &HandAt) -> f32;
+    /// Whether every hand whose notated part is at `part`, `reach` (m) from its wrist, is
+    /// clear of it.
+    fn out_of_reach(&self, part: Vec3, reach: f32) -> bool;
+}
+
+impl HandZone for HeadZone {
+    fn hand_depth(&self, hand: &HandAt) -> f32 {
+        self.depth(hand)
+    }
+    fn out_of_reach(&self, part: Vec3, reach: f32) -> bool {
+        HeadZone::out_of_reach(self, part, reach)
+    }
+}
+
+impl HandZone for TorsoZone {
+    fn hand_depth(&self, hand: &HandAt) -> f32 {
+        self.depth(hand)
+    }
+    fn out_of_reach(&self, part: Vec3, reach: f32) -> bool {
+        TorsoZone::out_of_reach(self, part, reach)
+    }
+}
+
+/// How deep the hand is in `zone` at `target` as planned or as the cold solve (`solved`)
+/// puts it, which that moment allows; not solved where no hand can reach the zone.
+fn hand_depth_at(
+    zone: &impl HandZone,
+    target: &TargetMoment,
+    solved: &dyn Fn(&TargetMoment) -> HandAt,
+) -> f32 {
+    let planned = zone.hand_depth(&HandAt {
+        wrist: target.reference.wrist,
+        rotation: target.reference.rotation,
+    });
+    if zone.out_of_reach(target.part, target.hand_point.length()) {
+        return planned;
+    }
+    planned.max(zone.hand_depth(&solved(target)))
+}
+
 /// A solved wrist or hand this much deeper in its keep-out zone than allowed (m) moves the
 /// hand out and is solved again: 1 mm, below which the forearm's surface is still clear of
 /// the torso within the clearance.
@@ -295,28 +339,11 @@ impl HandClearance {
             }
             planned.max(zone.depth(solved(target).wrist))
         };
-        // Likewise for the hand in the head; not solved where no hand can reach it.
-        let hand_depth = |zone: &HeadZone, target: &TargetMoment| {
-            let planned = zone.depth(&HandAt {
-                wrist: target.reference.wrist,
-                rotation: target.reference.rotation,
-            });
-            if zone.out_of_reach(target.part, target.hand_point.length()) {
-                return planned;
-            }
-            planned.max(zone.depth(&solved(target)))
-        };
-        // And for the palm in the torso.
-        let palm_depth = |zone: &TorsoZone, target: &TargetMoment| {
-            let planned = zone.depth(&HandAt {
-                wrist: target.reference.wrist,
-                rotation: target.reference.rotation,
-            });
-            if zone.out_of_reach(target.part, target.hand_point.length()) {
-                return planned;
-            }
-            planned.max(zone.depth(&solved(target)))
-        };
+        // Likewise for the hand in the head and the palm in the torso.
+        let hand_depth =
+            |zone: &HeadZone, target: &TargetMoment| hand_depth_at(zone, target, &solved);
+        let palm_depth =
+            |zone: &TorsoZone, target: &TargetMoment| hand_depth_at(zone, target, &solved);
         HandClearance {
             wrist: Clearance::along_targets(zones.wrist, &targets, wrist_depth),
             neck: Clearance::radial(zones.neck, &targets, wrist_depth),
