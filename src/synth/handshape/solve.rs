@@ -1,9 +1,10 @@
 //! Assemble a handshape's joint angles from the tables, and solve the thumb of pinch and
 //! cee shapes against the hand's geometry.
 
-use glam::{Mat3, Quat, Vec3};
+use glam::{Quat, Vec3};
 
-use super::digits::{bring_together, finger_part_point, thumb_part_point};
+use super::contact::{ContactProblem, ThumbTarget};
+use super::digits::bring_together;
 use super::geometry::{HandGeometry, finger_positions, thumb_positions};
 use super::spec::{HandshapeError, HandshapeSpec};
 use super::tables::{
@@ -22,22 +23,6 @@ const CONTACT_TOLERANCE: f32 = 5e-5;
 /// A thumb resting across the fingers is placed to 1 mm: it is not a contact the notation
 /// names, and the target point is itself an estimate (`THUMB_ACROSS_CLEARANCE`).
 const ACROSS_TOLERANCE: f32 = 1e-3;
-/// Iteration cap of the contact solver; it converges (or stalls at the thumb's range, see
-/// [`STALL_ROUNDS`]) in < 20 on human hand proportions.
-const CONTACT_ITERATIONS: usize = 100;
-/// A step that brings the thumb tip less than this much closer (m, 1 µm) gains nothing…
-const STALL_GAIN: f32 = 1e-6;
-/// …and after this many such steps in a row the thumb is as close as its ranges allow.
-const STALL_ROUNDS: usize = 3;
-/// Damping of the least-squares step (m): keeps steps small near singular thumb poses.
-const CONTACT_DAMPING: f32 = 1e-3;
-/// Pull toward the preferred thumb pose in the redundant directions, per iteration.
-const PREFERENCE_GAIN: f32 = 0.1;
-/// Range of the finger-curl scale the contact solver may use.
-const CURL_SCALE_RANGE: [f32; 2] = [0.2, 2.0];
-/// Finite-difference step for the solver's Jacobian (radians): 1e-3 keeps f32 rounding
-/// (1e-7 m on a 0.1 m lever) well below the 1e-4 m-per-radian signal.
-const JACOBIAN_STEP: f32 = 1e-3;
 /// Distance (m) from the finger joint centres to the centre of a thumb lying across them:
 /// a finger's half-thickness (≈ 9 mm) plus the thumb's (≈ 10 mm), my estimate for an adult
 /// hand of 0.19 m.
@@ -46,9 +31,6 @@ const THUMB_ACROSS_CLEARANCE: f32 = 0.019;
 /// fingers: the palm's half-thickness is behind the joint centres, so the thumb's own
 /// half-thickness (≈ 10 mm) above them lays it on the palm.
 const THUMB_ENCLOSED_CLEARANCE: f32 = 0.010;
-/// Direction from the finger tip to the thumb tip across a cee's opening, in the right-hand
-/// frame: proximal (toward the wrist) and a little palmar and radial, as in the cee glyph.
-const CEE_OPENING_DIRECTION: Vec3 = Vec3::new(0.3, 0.9, 0.3);
 /// Halvings that bring a CMC beyond its limits back inside: 2⁻¹² of the way, < 0.02°.
 const CMC_BISECTIONS: usize = 12;
 
@@ -84,7 +66,7 @@ pub struct ThumbAngles {
 }
 
 impl ThumbAngles {
-    fn from_array(v: [f32; 4]) -> Self {
+    pub(super) fn from_array(v: [f32; 4]) -> Self {
         ThumbAngles {
             abduction: v[0],
             sweep: v[1],
@@ -93,7 +75,7 @@ impl ThumbAngles {
         }
     }
 
-    fn to_array(self) -> [f32; 4] {
+    pub(super) fn to_array(self) -> [f32; 4] {
         [self.abduction, self.sweep, self.mcp, self.ip]
     }
 
@@ -166,7 +148,7 @@ impl HandPose {
 /// (`JointLimits::excess`: the elliptical cone of sweep and palmar abduction, and the axial
 /// turn the two make together). A CMC outside is brought back along the way from rest,
 /// both angles scaled alike (the rest is inside the limits).
-fn clamp_thumb(thumb: ThumbAngles, geometry: &HandGeometry) -> ThumbAngles {
+pub(super) fn clamp_thumb(thumb: ThumbAngles, geometry: &HandGeometry) -> ThumbAngles {
     let range = thumb_range();
     let v = thumb.to_array();
     let mut thumb = ThumbAngles::from_array(std::array::from_fn(|k| {
@@ -491,155 +473,4 @@ fn thumb_between_target(
 ) -> Vec3 {
     let pip = |i: usize| finger_positions(&geometry.fingers[i], &fingers[i].local_rotations())[1];
     pip(a).lerp(pip(b), 0.5)
-}
-
-/// What the thumb's touching part must meet.
-#[derive(Debug, Clone, Copy)]
-enum ThumbTarget {
-    /// The mean tip of the fingers it meets (plus a gap for cee shapes).
-    Tips,
-    /// A part of one finger that curls with the pinch (NGT F: the index's nail).
-    Part(usize, FingerPart),
-    /// A fixed point (thumb across or enclosed, a finger posed already).
-    Fixed(Vec3),
-}
-
-/// The thumb's touching part (its tip unless notated) must meet its target, while the
-/// opposing fingers curl by a common scale.
-struct ContactProblem<'a> {
-    geometry: &'a HandGeometry,
-    /// The fingers whose mean tip the thumb meets.
-    fingers: [bool; 4],
-    /// Each finger's curl at scale 1, MCP / PIP / DIP (radians).
-    curl: [[f32; 3]; 4],
-    /// Each finger's carpometacarpal flexion (radians; a closed finger's palm cupping).
-    cupping: [f32; 4],
-    spread: [f32; 4],
-    gap: f32,
-    target: ThumbTarget,
-    /// The part of the thumb that touches.
-    thumb_part: FingerPart,
-    /// Residual (m) at which the solve stops.
-    tolerance: f32,
-}
-
-impl ContactProblem<'_> {
-    /// Finger `i` curled by `scale`, each joint stopping at its full flexion (a bend
-    /// profile scaled up would pass it: `hooked` × 2 is a PIP of 200°).
-    fn finger(&self, i: usize, scale: f32) -> FingerAngles {
-        let curled = |k: usize| (self.curl[i][k] * scale).min(deg(FULL_FLEXION_DEG[k]));
-        FingerAngles {
-            cmc: self.cupping[i],
-            mcp: curled(0),
-            spread: self.spread[i],
-            pip: curled(1),
-            dip: curled(2),
-        }
-    }
-
-    fn target(&self, scale: f32) -> Vec3 {
-        match self.target {
-            ThumbTarget::Fixed(point) => return point,
-            ThumbTarget::Part(finger, part) => {
-                return finger_part_point(self.geometry, finger, &self.finger(finger, scale), part);
-            }
-            ThumbTarget::Tips => {}
-        }
-        let mut sum = Vec3::ZERO;
-        let mut n = 0.0;
-        for i in 0..4 {
-            if self.fingers[i] {
-                let f = self.finger(i, scale);
-                sum += finger_positions(&self.geometry.fingers[i], &f.local_rotations())[3];
-                n += 1.0;
-            }
-        }
-        sum / n + CEE_OPENING_DIRECTION.normalize() * self.gap
-    }
-
-    fn residual(&self, x: &[f32; 5]) -> Vec3 {
-        let thumb = ThumbAngles::from_array([x[0], x[1], x[2], x[3]]);
-        thumb_part_point(self.geometry, &thumb, self.thumb_part) - self.target(x[4])
-    }
-
-    fn clamp(&self, x: &mut [f32; 5]) {
-        let thumb = ThumbAngles::from_array([x[0], x[1], x[2], x[3]]);
-        let thumb = clamp_thumb(thumb, self.geometry).to_array();
-        x[..4].copy_from_slice(&thumb);
-        x[4] = x[4].clamp(CURL_SCALE_RANGE[0], CURL_SCALE_RANGE[1]);
-    }
-
-    /// Damped least squares on the 3-D tip error with 5 unknowns (4 thumb angles + curl
-    /// scale); the two redundant directions are pulled toward the preferred pose.
-    fn solve(&self, preferred: ThumbAngles) -> (ThumbAngles, f32, f32) {
-        let mut best = self.solve_from(preferred, 1.0);
-        // A finger the thumb reaches only when it curls further (the ring finger of NGT
-        // HOE), or only when it curls less (NGT K's middle finger, bent at the knuckle), is
-        // not found from the table's curl: the solve stalls at the thumb's range. It starts
-        // again from the fingers curled as far as the scale goes each way.
-        for scale in CURL_SCALE_RANGE {
-            if best.2 < self.tolerance || !self.fingers.contains(&true) {
-                break;
-            }
-            let again = self.solve_from(preferred, scale);
-            if again.2 < best.2 {
-                best = again;
-            }
-        }
-        best
-    }
-
-    /// One solve, the curl scale starting (and pulled toward) `scale`.
-    fn solve_from(&self, preferred: ThumbAngles, scale: f32) -> (ThumbAngles, f32, f32) {
-        let p = preferred.to_array();
-        let pref = [p[0], p[1], p[2], p[3], scale];
-        let mut x = pref;
-        let mut r = self.residual(&x);
-        let mut stalled = 0;
-        for _ in 0..CONTACT_ITERATIONS {
-            if r.length() < self.tolerance || stalled >= STALL_ROUNDS {
-                break;
-            }
-            let mut jac = [Vec3::ZERO; 5];
-            for k in 0..5 {
-                let mut xp = x;
-                xp[k] += JACOBIAN_STEP;
-                let mut xm = x;
-                xm[k] -= JACOBIAN_STEP;
-                jac[k] = (self.residual(&xp) - self.residual(&xm)) / (2.0 * JACOBIAN_STEP);
-            }
-            // J Jᵀ + λ² I (3×3).
-            let mut jjt = Mat3::from_diagonal(Vec3::splat(CONTACT_DAMPING * CONTACT_DAMPING));
-            for c in &jac {
-                jjt += Mat3::from_cols(*c * c.x, *c * c.y, *c * c.z);
-            }
-            let y = jjt.inverse() * (-r);
-            let step: [f32; 5] = std::array::from_fn(|k| jac[k].dot(y));
-            // Null-space pull: (I − J⁺J)(pref − x).
-            let pull: [f32; 5] = std::array::from_fn(|k| pref[k] - x[k]);
-            let jp = jac
-                .iter()
-                .zip(pull.iter())
-                .fold(Vec3::ZERO, |acc, (c, v)| acc + *c * *v);
-            let yp = jjt.inverse() * jp;
-            for k in 0..5 {
-                x[k] += step[k] + PREFERENCE_GAIN * (pull[k] - jac[k].dot(yp));
-            }
-            self.clamp(&mut x);
-            let next = self.residual(&x);
-            // A target outside the thumb's range (the thumb across a small fist) is met as
-            // closely as the joints allow; once a step gains almost nothing, that is it.
-            stalled = if r.length() - next.length() < STALL_GAIN {
-                stalled + 1
-            } else {
-                0
-            };
-            r = next;
-        }
-        (
-            ThumbAngles::from_array([x[0], x[1], x[2], x[3]]),
-            x[4],
-            r.length(),
-        )
-    }
 }
