@@ -240,21 +240,12 @@ pub struct HandConfig {
     pub unknown: UnknownAttributes,
 }
 
-impl HandConfig {
-    /// True when nothing at all is said (an empty `<handconfig/>`).
-    pub fn is_empty(&self) -> bool {
-        *self == HandConfig::default()
-    }
-
-    /// Applies `later` on top of `self`: every field `later` sets wins, flags accumulate.
-    /// This is how consecutive handconfig elements combine.
-    pub fn overlay(&mut self, later: &HandConfig) {
-        macro_rules! take {
-            ($($field:ident),*) => {$(
-                if later.$field.is_some() { self.$field = later.$field.clone(); }
-            )*};
-        }
-        take!(
+/// Invokes `$apply!` with the optional fields that describe the handshape (not its
+/// orientation or what articulates): the list [`HandConfig::overlay`] and
+/// [`HandConfig::take_shape_of`] share, so a new shape attribute is added once.
+macro_rules! shape_options {
+    ($apply:ident) => {
+        $apply!(
             handshape,
             second_handshape,
             splay,
@@ -273,7 +264,27 @@ impl HandConfig {
             thumb_between,
             thumb_contact,
             opposed_finger,
-            successive_fingers,
+            successive_fingers
+        )
+    };
+}
+
+impl HandConfig {
+    /// True when nothing at all is said (an empty `<handconfig/>`).
+    pub fn is_empty(&self) -> bool {
+        *self == HandConfig::default()
+    }
+
+    /// Applies `later` on top of `self`: every field `later` sets wins, flags accumulate.
+    /// This is how consecutive handconfig elements combine.
+    pub fn overlay(&mut self, later: &HandConfig) {
+        macro_rules! take {
+            ($($field:ident),*) => {$(
+                if later.$field.is_some() { self.$field = later.$field.clone(); }
+            )*};
+        }
+        shape_options!(take);
+        take!(
             ext_finger_dir,
             second_ext_finger_dir,
             palm_dir,
@@ -307,30 +318,8 @@ impl HandConfig {
         macro_rules! copy {
             ($($field:ident),*) => {$( self.$field = other.$field.clone(); )*};
         }
-        copy!(
-            handshape,
-            second_handshape,
-            approx_shape,
-            splay,
-            main_bend,
-            second_main_bend,
-            thumb_pos,
-            second_thumb_pos,
-            cee_opening,
-            second_cee_opening,
-            special_fingers,
-            exempted_digits,
-            digit_bends,
-            contact_pair,
-            contact_kind,
-            second_contact_pair,
-            second_contact_kind,
-            thumb_between,
-            thumb_enclosed,
-            thumb_contact,
-            opposed_finger,
-            successive_fingers
-        );
+        shape_options!(copy);
+        copy!(approx_shape, digit_bends, thumb_enclosed);
     }
 }
 
