@@ -23,7 +23,7 @@ use crate::synth::rig::RigError;
 /// curvature and a third is left for a hand between two solids.
 const PUSH_ROUNDS: usize = 3;
 /// A hand within this (m) of its allowed depth is out: 0.5 mm.
-const PUSH_TOLERANCE: f32 = 5e-4;
+pub(crate) const PUSH_TOLERANCE: f32 = 5e-4;
 
 /// Where one hand is: its wrist and its rotation from rest.
 #[derive(Clone, Copy, Debug, PartialEq)]
@@ -167,6 +167,17 @@ impl HeadZone {
     /// `allowed` (m); zero when it is not deeper.
     pub fn push_out(&self, hand: &HandAt, out: Vec3, allowed: f32) -> Vec3 {
         hand.pushed_out(out, allowed, PUSH_ROUNDS, |at| self.depth(at))
+    }
+
+    /// [`HeadZone::push_out`] along the normal at the hand's deepest point, the head's
+    /// solids measured once for a hand that is not too deep (every frame's usual case).
+    pub fn push_radial(&self, hand: &HandAt, allowed: f32) -> Vec3 {
+        match self.deepest(hand) {
+            Some((depth, out)) if depth - allowed.max(0.0) > PUSH_TOLERANCE => {
+                self.push_out(hand, out, allowed)
+            }
+            _ => Vec3::ZERO,
+        }
     }
 }
 

@@ -14,7 +14,7 @@ use crate::avatar::{Avatar, Side};
 use crate::metrics::Capsule;
 use crate::metrics::body::HandAxis;
 use crate::metrics::capsule::closest_points_on_segments;
-use crate::synth::head_zone::HandAt;
+use crate::synth::head_zone::{HandAt, PUSH_TOLERANCE};
 use crate::synth::rig::RigError;
 
 /// Rounds of "move out by what is still too deep" in [`TorsoZone::push_out`]: a move along
@@ -69,6 +69,17 @@ impl TorsoZone {
     /// `allowed` (m); zero when it is not deeper.
     pub fn push_out(&self, hand: &HandAt, out: Vec3, allowed: f32) -> Vec3 {
         hand.pushed_out(out, allowed, PUSH_ROUNDS, |at| self.depth(at))
+    }
+
+    /// [`TorsoZone::push_out`] along the normal at the hand's deepest point, measured once
+    /// for a hand that is not too deep (every frame's usual case).
+    pub fn push_radial(&self, hand: &HandAt, allowed: f32) -> Vec3 {
+        let (depth, out) = self.deepest(hand);
+        if depth - allowed.max(0.0) > PUSH_TOLERANCE {
+            self.push_out(hand, out, allowed)
+        } else {
+            Vec3::ZERO
+        }
     }
 }
 

@@ -64,15 +64,38 @@ struct Moment {
 pub trait Zone {
     /// What it keeps out: a point, a hand.
     type Kept;
+    /// What of `hand` it keeps out (its wrist, or the hand itself).
+    fn kept(hand: &HandAt) -> Self::Kept;
+    /// How deep `kept` is in the zone (m; 0 when clear).
+    fn depth(&self, kept: &Self::Kept) -> f32;
+    /// Whether every hand whose notated part is at `part`, `reach` (m) from its wrist, is
+    /// clear of the zone: its depth at a target moment is then the planned one, without a
+    /// solve.
+    fn out_of_reach(&self, part: Vec3, reach: f32) -> bool;
     /// The zone's outward normal at `kept`.
     fn outward(&self, kept: &Self::Kept) -> Vec3;
     /// The move along `out` (a unit vector) that brings `kept` no deeper than `allowed`
     /// (m); zero when it is not deeper.
     fn push_out(&self, kept: &Self::Kept, out: Vec3, allowed: f32) -> Vec3;
+    /// The move along the zone's normal at `kept` itself that brings it no deeper than
+    /// `allowed` (m).
+    fn push_radial(&self, kept: &Self::Kept, allowed: f32) -> Vec3 {
+        self.push_out(kept, self.outward(kept), allowed)
+    }
 }
 
 impl Zone for KeepOut {
     type Kept = Vec3;
+    fn kept(hand: &HandAt) -> Vec3 {
+        hand.wrist
+    }
+    fn depth(&self, point: &Vec3) -> f32 {
+        KeepOut::depth(self, *point)
+    }
+    // Any wrist lies the hand point's distance from the part.
+    fn out_of_reach(&self, part: Vec3, reach: f32) -> bool {
+        self.gap(part) > reach
+    }
     fn outward(&self, point: &Vec3) -> Vec3 {
         KeepOut::outward(self, *point)
     }
@@ -83,21 +106,45 @@ impl Zone for KeepOut {
 
 impl Zone for HeadZone {
     type Kept = HandAt;
+    fn kept(hand: &HandAt) -> HandAt {
+        *hand
+    }
+    fn depth(&self, hand: &HandAt) -> f32 {
+        HeadZone::depth(self, hand)
+    }
+    fn out_of_reach(&self, part: Vec3, reach: f32) -> bool {
+        HeadZone::out_of_reach(self, part, reach)
+    }
     fn outward(&self, hand: &HandAt) -> Vec3 {
         HeadZone::outward(self, hand)
     }
     fn push_out(&self, hand: &HandAt, out: Vec3, allowed: f32) -> Vec3 {
         HeadZone::push_out(self, hand, out, allowed)
     }
+    fn push_radial(&self, hand: &HandAt, allowed: f32) -> Vec3 {
+        HeadZone::push_radial(self, hand, allowed)
+    }
 }
 
 impl Zone for TorsoZone {
     type Kept = HandAt;
+    fn kept(hand: &HandAt) -> HandAt {
+        *hand
+    }
+    fn depth(&self, hand: &HandAt) -> f32 {
+        TorsoZone::depth(self, hand)
+    }
+    fn out_of_reach(&self, part: Vec3, reach: f32) -> bool {
+        TorsoZone::out_of_reach(self, part, reach)
+    }
     fn outward(&self, hand: &HandAt) -> Vec3 {
         TorsoZone::outward(self, hand)
     }
     fn push_out(&self, hand: &HandAt, out: Vec3, allowed: f32) -> Vec3 {
         TorsoZone::push_out(self, hand, out, allowed)
+    }
+    fn push_radial(&self, hand: &HandAt, allowed: f32) -> Vec3 {
+        TorsoZone::push_radial(self, hand, allowed)
     }
 }
 
@@ -201,57 +248,34 @@ impl<Z: Zone> Clearance<Z> {
             return Vec3::ZERO;
         };
         let from = self.moments.partition_point(|m| m.time <= t);
-        let out = self
+        let allowed = self.allowed(t);
+        match self
             .moments
             .get(from.saturating_sub(1))
             .and_then(|moment| moment.out)
-            .unwrap_or_else(|| zone.outward(kept));
-        zone.push_out(kept, out, self.allowed(t))
+        {
+            Some(out) => zone.push_out(kept, out, allowed),
+            None => zone.push_radial(kept, allowed),
+        }
     }
 }
 
-/// A zone a whole hand keeps out of: the head's solids, the torso for the palm.
-trait HandZone {
-    /// How deep `hand` is in it (m; 0 when clear).
-    fn hand_depth(&self, hand: &HandAt) -> f32;
-    /// Whether every hand whose notated part is at `part`, `reach` (m) from its wrist, is
-    /// clear of it.
-    fn out_of_reach(&self, part: Vec3, reach: f32) -> bool;
-}
-
-impl HandZone for HeadZone {
-    fn hand_depth(&self, hand: &HandAt) -> f32 {
-        self.depth(hand)
-    }
-    fn out_of_reach(&self, part: Vec3, reach: f32) -> bool {
-        HeadZone::out_of_reach(self, part, reach)
-    }
-}
-
-impl HandZone for TorsoZone {
-    fn hand_depth(&self, hand: &HandAt) -> f32 {
-        self.depth(hand)
-    }
-    fn out_of_reach(&self, part: Vec3, reach: f32) -> bool {
-        TorsoZone::out_of_reach(self, part, reach)
-    }
-}
-
-/// How deep the hand is in `zone` at `target` as planned or as the cold solve (`solved`)
-/// puts it, which that moment allows; not solved where no hand can reach the zone.
-fn hand_depth_at(
-    zone: &impl HandZone,
+/// How deep in `zone` what it keeps out of the hand is at `target`, as planned or as the cold
+/// solve (`solved`) puts it, which that moment allows (a fingertip on the chest with the hand
+/// turned past the wrist's limits); not solved where no hand can reach the zone.
+fn depth_at<Z: Zone>(
+    zone: &Z,
     target: &TargetMoment,
     solved: &dyn Fn(&TargetMoment) -> HandAt,
 ) -> f32 {
-    let planned = zone.hand_depth(&HandAt {
+    let planned = zone.depth(&Z::kept(&HandAt {
         wrist: target.reference.wrist,
         rotation: target.reference.rotation,
-    });
+    }));
     if zone.out_of_reach(target.part, target.hand_point.length()) {
         return planned;
     }
-    planned.max(zone.hand_depth(&solved(target)))
+    planned.max(zone.depth(&Z::kept(&solved(target))))
 }
 
 /// A solved wrist or hand this much deeper in its keep-out zone than allowed (m) moves the
@@ -330,20 +354,9 @@ impl HandClearance {
                 HandAt::of(&arm)
             })
         };
-        // How deep the wrist is planned there or the solve puts it; not solved where no wrist
-        // can be inside (any wrist lies the hand point's distance from the part).
-        let wrist_depth = |zone: &KeepOut, target: &TargetMoment| {
-            let planned = zone.depth(target.reference.wrist);
-            if zone.gap(target.part) > target.hand_point.length() {
-                return planned;
-            }
-            planned.max(zone.depth(solved(target).wrist))
-        };
-        // Likewise for the hand in the head and the palm in the torso.
-        let hand_depth =
-            |zone: &HeadZone, target: &TargetMoment| hand_depth_at(zone, target, &solved);
-        let palm_depth =
-            |zone: &TorsoZone, target: &TargetMoment| hand_depth_at(zone, target, &solved);
+        let wrist_depth = |zone: &KeepOut, target: &TargetMoment| depth_at(zone, target, &solved);
+        let hand_depth = |zone: &HeadZone, target: &TargetMoment| depth_at(zone, target, &solved);
+        let palm_depth = |zone: &TorsoZone, target: &TargetMoment| depth_at(zone, target, &solved);
         HandClearance {
             wrist: Clearance::along_targets(zones.wrist, &targets, wrist_depth),
             neck: Clearance::radial(zones.neck, &targets, wrist_depth),
