@@ -219,7 +219,7 @@ fn a_hand_whose_arm_cannot_clear_the_body_is_placed_further_forward() {
 /// (default / compact avatar) and HERFST's 79 / 76 mm; before the head's, 27 / 25 mm and
 /// 5.5 / 8.6 mm into the head's solids.
 /// The palm between the wrist and the notated part keeps out of the torso as they do
-/// (`synth::torso_zone`). Before, with only the wrist and the part kept out, NGT AUGUSTUS's
+/// (`synth::palm_zone`). Before, with only the wrist and the part kept out, NGT AUGUSTUS's
 /// right hand went 45 mm into the torso, BEHA's two hands 30 mm, KNIPPEN's 24, PAPA's 22 (60 fps,
 /// ambient motion on, default avatar).
 #[test]
@@ -227,6 +227,26 @@ fn the_palm_keeps_out_of_the_torso_as_the_wrist_and_the_part_do() {
     assert_apart(
         &["AUGUSTUS", "BEHA", "KNIPPEN", "PAPA"],
         BodyPair::HandTorso,
+    );
+}
+
+/// The dominant hand's palm keeps out of the other hand's where the notation does not put
+/// the hands together (`synth::palm_zone::OtherPalm`). Before, NGT WELKOM's two hands, both
+/// sent close to the left of the chest, went 28.5 mm through each other, KOFFER's 29 mm on
+/// its circles after the hands' touch, OORLOG's 26, BRANDEN's 26, VIS-AM{ETEN}'s 24 and
+/// KNUFFELEN's 16 (60 fps, ambient motion on, default avatar).
+#[test]
+fn the_hands_keep_out_of_each_other_where_the_notation_does_not_join_them() {
+    assert_apart(
+        &[
+            "WELKOM",
+            "KOFFER",
+            "OORLOG",
+            "BRANDEN",
+            "VIS-AM{ETEN}",
+            "KNUFFELEN",
+        ],
+        |_| BodyPair::HandHand,
     );
 }
 

@@ -237,13 +237,15 @@ fn a_continued_repetition_moves_on_and_a_reversed_one_comes_back() {
     );
 }
 
+/// The hands move apart (the right hand to the right): moving toward each other from the
+/// chest they would meet, and the dominant hand keeps out of the other's palm there.
 #[test]
 fn a_left_right_symmetric_sign_mirrors_the_hands() {
     for avatar in avatars() {
         let animation = perform(
             &avatar,
             &[hamnosys(
-                "hamsymmlr,hamflathand,hamextfingeruo,hampalmd,hamchest,hammovel",
+                "hamsymmlr,hamflathand,hamextfingeruo,hampalmd,hamchest,hammover",
             )],
             &still(),
         );

@@ -232,6 +232,7 @@ mod tests {
                 hand_rotation: None,
                 wanted_distance: 0.0,
                 label: "neutral space".into(),
+                with_other_hand: false,
             });
         }
         assert_eq!(current_targets(&animation, 0.0)[0].time, 0.2);

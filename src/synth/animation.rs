@@ -48,6 +48,9 @@ pub struct TargetMark {
     pub wanted_distance: f32,
     /// What the target is, for a label ("nose, touch", "neutral space, chest level").
     pub label: String,
+    /// Whether the notation places the hand against the other hand there (on it, or the two
+    /// in a constellation): only there may the hands' palms meet.
+    pub with_other_hand: bool,
 }
 
 /// What kind of problem the synthesis met.

@@ -14,13 +14,13 @@ pub mod controller;
 pub mod handshape;
 pub mod head_zone;
 pub mod orientation;
+pub mod palm_zone;
 pub mod perform;
 pub mod place;
 pub mod rig;
 pub mod rotation;
 pub mod side;
 pub mod time_course;
-pub mod torso_zone;
 
 pub use animation::{Animation, SignTiming, SynthWarning, TargetMark, WarningKind};
 pub use controller::{

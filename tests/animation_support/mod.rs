@@ -88,6 +88,7 @@ pub fn reach(avatar: &Avatar, base: &Pose, r: &Reach) -> (Pose, TargetMark) {
         hand_rotation: Some(hand_rotation),
         wanted_distance: wanted,
         label: format!("{site}, {}", if wanted == 0.0 { "touch" } else { "close" }),
+        with_other_hand: false,
     };
     (pose, mark)
 }

@@ -190,6 +190,7 @@ mod tests {
             hand_rotation: None,
             wanted_distance: 0.0,
             label: String::new(),
+            with_other_hand: false,
         });
         assert_eq!(sign_frames(&animation, 1.2), 13..=18);
         assert_eq!(sign_frames(&animation, 0.5), 0..=8);

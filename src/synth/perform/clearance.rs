@@ -26,8 +26,9 @@
 //! capsule, grown alike, with the same target allowances, pushed round it along its normal
 //! at the wrist. And the hand itself keeps out of the head's solids (`synth::head_zone`), with
 //! the same allowances, pushed along the head's normal at the hand, and its palm out of the
-//! torso proxy (`synth::torso_zone`): the wrist and the part were kept out, the fist between
-//! them was not.
+//! torso proxy (`synth::palm_zone`): the wrist and the part were kept out, the fist between
+//! them was not. The dominant hand's palm also keeps out of the other hand's palm as that is
+//! posed in the same frame, with the allowances of both hands' target moments.
 
 use std::cell::OnceCell;
 
@@ -39,8 +40,8 @@ use super::reference::HandRef;
 use super::timeline::HandTimeline;
 use crate::synth::arm::ArmPose;
 use crate::synth::head_zone::{HandAt, HeadZone};
+use crate::synth::palm_zone::{OtherPalm, PalmZone};
 use crate::synth::place::hand_point::PointRequest;
-use crate::synth::torso_zone::TorsoZone;
 
 /// After a hand's last target moment its depth is allowed this long (s), as the hand holds
 /// there, and then fades out over [`FADE`]: a hold is part of the target.
@@ -126,25 +127,25 @@ impl Zone for HeadZone {
     }
 }
 
-impl Zone for TorsoZone {
+impl Zone for PalmZone {
     type Kept = HandAt;
     fn kept(hand: &HandAt) -> HandAt {
         *hand
     }
     fn depth(&self, hand: &HandAt) -> f32 {
-        TorsoZone::depth(self, hand)
+        PalmZone::depth(self, hand)
     }
     fn out_of_reach(&self, part: Vec3, reach: f32) -> bool {
-        TorsoZone::out_of_reach(self, part, reach)
+        PalmZone::out_of_reach(self, part, reach)
     }
     fn outward(&self, hand: &HandAt) -> Vec3 {
-        TorsoZone::outward(self, hand)
+        PalmZone::outward(self, hand)
     }
     fn push_out(&self, hand: &HandAt, out: Vec3, allowed: f32) -> Vec3 {
-        TorsoZone::push_out(self, hand, out, allowed)
+        PalmZone::push_out(self, hand, out, allowed)
     }
     fn push_radial(&self, hand: &HandAt, allowed: f32) -> Vec3 {
-        TorsoZone::push_radial(self, hand, allowed)
+        PalmZone::push_radial(self, hand, allowed)
     }
 }
 
@@ -153,11 +154,16 @@ struct TargetMoment {
     time: f32,
     /// The hand's planned reference there.
     reference: HandRef,
-    /// The notated hand part relative to the wrist (hand rest frame) and where it is.
-    hand_point: Vec3,
-    part: Vec3,
+    /// The point solve's request there: the notated hand part relative to the wrist (hand
+    /// rest frame) and where it is.
+    request: PointRequest,
     /// The hand the cold point solve gives there, solved when a zone first needs it.
     solved: OnceCell<HandAt>,
+    /// Whether it is this hand's own target moment (not only the other hand's).
+    own: bool,
+    /// Whether the notation puts the hands together there (one on the other, or a
+    /// constellation).
+    together: bool,
 }
 
 /// One hand's keep-out zone and its target moments.
@@ -174,31 +180,31 @@ impl Clearance<KeepOut> {
     /// hand comes from: a hand moving into the chest stays in front of it instead of sliding
     /// round its side. `depth_at(zone, target)` is how deep in the zone the hand is at a
     /// target moment, which that moment allows.
-    fn along_targets(
+    fn along_targets<'t>(
         keep_out: Option<KeepOut>,
-        targets: &[TargetMoment],
+        targets: impl Iterator<Item = &'t TargetMoment>,
         depth_at: impl Fn(&KeepOut, &TargetMoment) -> f32,
     ) -> Clearance<KeepOut> {
         Clearance::new(keep_out, targets, depth_at, |zone, target| {
-            Some(KeepOut::outward(zone, target.part))
+            Some(KeepOut::outward(zone, target.request.target))
         })
     }
 }
 
-impl<Z: Zone> Clearance<Z> {
+impl<Z> Clearance<Z> {
     /// As [`Clearance::along_targets`], but pushing out along the zone's normal at the kept
     /// thing itself: a hand passing the neck or the face goes round in front of it.
-    fn radial(
+    fn radial<'t>(
         keep_out: Option<Z>,
-        targets: &[TargetMoment],
+        targets: impl Iterator<Item = &'t TargetMoment>,
         depth_at: impl Fn(&Z, &TargetMoment) -> f32,
     ) -> Clearance<Z> {
         Clearance::new(keep_out, targets, depth_at, |_, _| None)
     }
 
-    fn new(
+    fn new<'t>(
         keep_out: Option<Z>,
-        targets: &[TargetMoment],
+        targets: impl Iterator<Item = &'t TargetMoment>,
         depth_at: impl Fn(&Z, &TargetMoment) -> f32,
         out_at: impl Fn(&Z, &TargetMoment) -> Option<Vec3>,
     ) -> Clearance<Z> {
@@ -206,7 +212,6 @@ impl<Z: Zone> Clearance<Z> {
             .as_ref()
             .map(|zone| {
                 targets
-                    .iter()
                     .map(|target| Moment {
                         time: target.time,
                         depth: depth_at(zone, target),
@@ -240,13 +245,10 @@ impl<Z: Zone> Clearance<Z> {
         from.depth + (to.depth - from.depth) * s
     }
 
-    /// The move that takes `kept` out of the zone to the depth allowed at `t`, along the
+    /// The move that takes `kept` out of `zone` to the depth allowed at `t`, along the
     /// normal at the place of the target the hand comes from or at `kept` itself (zero when
     /// it is not deeper; a hand without target moments goes out along the normal at `kept`).
-    pub fn push(&self, t: f32, kept: &Z::Kept) -> Vec3 {
-        let Some(zone) = &self.keep_out else {
-            return Vec3::ZERO;
-        };
+    fn push_out_of<Y: Zone>(&self, zone: &Y, t: f32, kept: &Y::Kept) -> Vec3 {
         let from = self.moments.partition_point(|m| m.time <= t);
         let allowed = self.allowed(t);
         match self
@@ -256,6 +258,27 @@ impl<Z: Zone> Clearance<Z> {
         {
             Some(out) => zone.push_out(kept, out, allowed),
             None => zone.push_radial(kept, allowed),
+        }
+    }
+}
+
+impl<Z: Zone> Clearance<Z> {
+    /// [`Clearance::push_out_of`] its own zone (zero without one).
+    pub fn push(&self, t: f32, kept: &Z::Kept) -> Vec3 {
+        match &self.keep_out {
+            Some(zone) => self.push_out_of(zone, t, kept),
+            None => Vec3::ZERO,
+        }
+    }
+}
+
+impl Clearance<OtherPalm> {
+    /// The move that takes `hand` out of the other hand's palm, held at `other`, to the
+    /// depth allowed at `t` (zero without the other hand or when it is not deeper).
+    pub fn push_from(&self, t: f32, hand: &HandAt, other: &HandAt) -> Vec3 {
+        match &self.keep_out {
+            Some(palm) => self.push_out_of(&palm.at(other), t, hand),
+            None => Vec3::ZERO,
         }
     }
 }
@@ -272,7 +295,8 @@ fn depth_at<Z: Zone>(
         wrist: target.reference.wrist,
         rotation: target.reference.rotation,
     }));
-    if zone.out_of_reach(target.part, target.hand_point.length()) {
+    let request = &target.request;
+    if zone.out_of_reach(request.target, request.hand_point.length()) {
         return planned;
     }
     planned.max(zone.depth(&Z::kept(&solved(target))))
@@ -299,7 +323,22 @@ pub struct Zones {
     /// The head's solids, for the hand.
     pub head: Option<HeadZone>,
     /// The torso proxy, for the hand (its palm's capsule).
-    pub torso: Option<TorsoZone>,
+    pub torso: Option<PalmZone>,
+}
+
+/// The other hand as one hand's clearance keeps out of it.
+pub struct OtherHand<'a> {
+    /// Its palm as this hand's palm keeps out of it.
+    pub palm: OtherPalm,
+    /// Its plan, where it is at this hand's target moments and at its own.
+    pub timeline: &'a HandTimeline,
+    /// The moments the notation puts the hands together (either hand on the other, or the
+    /// two in a constellation): only there may the palms meet.
+    pub together: &'a [f32],
+    /// Its joints, whose notated part its plan pins.
+    pub chain: &'a HandChain,
+    /// Its cold point solve.
+    pub solve: &'a dyn Fn(&PointRequest) -> ArmPose,
 }
 
 /// One hand's clearances: the wrist out of the zones its end of the forearm needs around
@@ -310,7 +349,8 @@ pub struct HandClearance {
     part: Clearance<KeepOut>,
     neck: Clearance<KeepOut>,
     head: Clearance<HeadZone>,
-    torso: Clearance<TorsoZone>,
+    torso: Clearance<PalmZone>,
+    other_palm: Clearance<OtherPalm>,
 }
 
 impl HandClearance {
@@ -319,52 +359,83 @@ impl HandClearance {
     /// it is planned there or, where the wrist cannot turn the hand as planned, as deep as
     /// `solve` (the cold point placement) puts it (a fingertip on the chest with the hand
     /// turned past the wrist's limits): the hand is placed on its target whatever the pushes
-    /// between targets do.
+    /// between targets do. With `other`, the hand's palm also keeps out of the other hand's,
+    /// as deep as the moments the notation puts the hands together have them, and not at
+    /// all elsewhere: two hands notated at one place of the body are not to pass through
+    /// each other.
     pub fn new(
         zones: Zones,
         chain: &HandChain,
         timeline: &HandTimeline,
         times: &[f32],
+        other: Option<OtherHand>,
         solve: impl Fn(&PointRequest) -> ArmPose,
     ) -> HandClearance {
-        // Each target moment's reference and part, read once for the four zones.
+        // Each target moment's reference and part, read once for all the zones; the hands'
+        // moments together matter only to the other hand's palm.
+        let together = other.as_ref().map_or(&[][..], |other| other.together);
+        let moment = |time: f32, own: bool| {
+            let reference = timeline.eval(time);
+            TargetMoment {
+                time,
+                request: chain.request(&reference),
+                reference,
+                solved: OnceCell::new(),
+                own,
+                together: together.contains(&time),
+            }
+        };
         let targets: Vec<TargetMoment> = times
             .iter()
-            .map(|&time| {
-                let reference = timeline.eval(time);
-                let hand_point = chain.pinned(&reference.part, &reference.shape);
-                TargetMoment {
-                    time,
-                    part: reference.wrist + reference.rotation * hand_point,
-                    hand_point,
-                    reference,
-                    solved: OnceCell::new(),
-                }
-            })
+            .map(|&time| moment(time, true))
+            .chain(
+                together
+                    .iter()
+                    .filter(|time| !times.contains(time))
+                    .map(|&time| moment(time, false)),
+            )
             .collect();
+        let own = || targets.iter().filter(|target| target.own);
         // The hand the cold solve gives at a target, solved once for all the zones.
         let solved = |target: &TargetMoment| {
-            *target.solved.get_or_init(|| {
-                let arm = solve(&PointRequest {
-                    hand_point: target.hand_point,
-                    target: target.part,
-                    hand_rotation: target.reference.rotation,
-                    swivel_offset: target.reference.swivel_offset,
-                });
-                HandAt::of(&arm)
-            })
+            *target
+                .solved
+                .get_or_init(|| HandAt::of(&solve(&target.request)))
         };
         let wrist_depth = |zone: &KeepOut, target: &TargetMoment| depth_at(zone, target, &solved);
         let hand_depth = |zone: &HeadZone, target: &TargetMoment| depth_at(zone, target, &solved);
-        let palm_depth = |zone: &TorsoZone, target: &TargetMoment| depth_at(zone, target, &solved);
+        let palm_depth = |zone: &PalmZone, target: &TargetMoment| depth_at(zone, target, &solved);
+        // Against the other hand as planned at a moment and as its cold solve shows it (a
+        // hand that cannot turn as planned turns about its notated part): a contact between
+        // the hands is placed as planned, whichever way the other hand's wrist lets it turn.
+        let between_palms = |palm: &OtherPalm, target: &TargetMoment| {
+            other.as_ref().map_or(0.0, |other| {
+                let reference = other.timeline.eval(target.time);
+                let planned = HandAt {
+                    wrist: reference.wrist,
+                    rotation: reference.rotation,
+                };
+                let shown = HandAt::of(&(other.solve)(&other.chain.request(&reference)));
+                depth_at(&palm.at(&planned), target, &solved).max(depth_at(
+                    &palm.at(&shown),
+                    target,
+                    &solved,
+                ))
+            })
+        };
         HandClearance {
-            wrist: Clearance::along_targets(zones.wrist, &targets, wrist_depth),
-            neck: Clearance::radial(zones.neck, &targets, wrist_depth),
-            part: Clearance::along_targets(zones.part, &targets, |zone, target| {
-                zone.depth(target.part)
+            wrist: Clearance::along_targets(zones.wrist, own(), wrist_depth),
+            neck: Clearance::radial(zones.neck, own(), wrist_depth),
+            part: Clearance::along_targets(zones.part, own(), |zone, target| {
+                zone.depth(target.request.target)
             }),
-            head: Clearance::radial(zones.head, &targets, hand_depth),
-            torso: Clearance::radial(zones.torso, &targets, palm_depth),
+            head: Clearance::radial(zones.head, own(), hand_depth),
+            torso: Clearance::radial(zones.torso, own(), palm_depth),
+            other_palm: Clearance::radial(
+                other.as_ref().map(|other| other.palm.clone()),
+                targets.iter().filter(|target| target.together),
+                between_palms,
+            ),
         }
     }
 
@@ -375,6 +446,7 @@ impl HandClearance {
         t: f32,
         planned: PointRequest,
         wrist: Vec3,
+        other: Option<&HandAt>,
         solve: impl Fn(&PointRequest) -> ArmPose,
     ) -> (PointRequest, ArmPose) {
         let mut request = planned;
@@ -393,9 +465,16 @@ impl HandClearance {
             rotation: planned.hand_rotation,
         };
         request.target += self.torso.push(t, &hand);
+        if let Some(other) = other {
+            let hand = HandAt {
+                wrist: wrist + moved(&request),
+                rotation: planned.hand_rotation,
+            };
+            request.target += self.other_palm.push_from(t, &hand, other);
+        }
         let mut arm = solve(&request);
         for _ in 0..SOLVED_PUSH_ROUNDS {
-            let push = self.push_arm(t, &arm);
+            let push = self.push_arm(t, &arm, other);
             if push.length() <= SOLVED_WRIST_PUSH {
                 break;
             }
@@ -405,13 +484,25 @@ impl HandClearance {
         (request, arm)
     }
 
+    /// The move that takes the planned hand `own` out of the other hand's palm, planned at
+    /// `other`, to the depth allowed at `t` (zero for a hand that does not keep out of the
+    /// other).
+    pub fn apart(&self, t: f32, own: &HandAt, other: &HandAt) -> Vec3 {
+        self.other_palm.push_from(t, own, other)
+    }
+
     /// The move that takes the hand of the solved `arm` out of the zones at `t`, its wrist
-    /// out of the torso's and the neck's, the hand out of the head (zero when it is out).
-    pub fn push_arm(&self, t: f32, arm: &ArmPose) -> Vec3 {
+    /// out of the torso's and the neck's, the hand out of the head and the torso (zero when
+    /// it is out).
+    pub fn push_arm(&self, t: f32, arm: &ArmPose, other: Option<&HandAt>) -> Vec3 {
+        let hand = HandAt::of(arm);
         self.wrist.push(t, &arm.wrist)
             + self.neck.push(t, &arm.wrist)
-            + self.head.push(t, &HandAt::of(arm))
-            + self.torso.push(t, &HandAt::of(arm))
+            + self.head.push(t, &hand)
+            + self.torso.push(t, &hand)
+            + other.map_or(Vec3::ZERO, |other| {
+                self.other_palm.push_from(t, &hand, other)
+            })
     }
 }
 

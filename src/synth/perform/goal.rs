@@ -80,6 +80,8 @@ pub struct PlaceGoal {
     pub wanted_distance: f32,
     /// What the place is, for the preview ("nose, touch").
     pub label: String,
+    /// Whether the place is against the other hand (on it, or in a constellation with it).
+    pub with_other_hand: bool,
 }
 
 /// What one posture asks of one hand.

@@ -5,10 +5,12 @@
 use glam::Vec3;
 
 use super::goal::{HandPart, PinnedPart};
+use super::reference::HandRef;
 use super::shape::ShapeVector;
 use crate::avatar::{Avatar, JointId};
 use crate::synth::Side;
 use crate::synth::handshape::DIGIT_JOINTS;
+use crate::synth::place::hand_point::PointRequest;
 use crate::synth::rig::{RigError, joint};
 
 /// One joint of the hand chain.
@@ -85,6 +87,18 @@ impl HandChain {
         }
         self.point(&pin.from, shape)
             .lerp(self.point(&pin.to, shape), pin.weight)
+    }
+
+    /// The point solve's request that puts `reference`'s pinned part where the plan has it,
+    /// the hand turned as planned.
+    pub fn request(&self, reference: &HandRef) -> PointRequest {
+        let hand_point = self.pinned(&reference.part, &reference.shape);
+        PointRequest {
+            hand_point,
+            target: reference.wrist + reference.rotation * hand_point,
+            hand_rotation: reference.rotation,
+            swivel_offset: reference.swivel_offset,
+        }
     }
 
     /// Position of `part` relative to the wrist centre, in the hand's rest frame, for the

@@ -8,7 +8,7 @@
 //! both hands' [`timeline`]s, blending each into the next, from rest to rest; the
 //! [`performer`] drives the [`channels`] (damped controllers following the references read
 //! ahead by their lag), solves the arms by IK every frame (the wrist kept out of the torso and
-//! neck, the hand out of the head, by [`clearance`]), adds [`ambient`] motion and writes
+//! neck, the hand out of the head, the dominant hand out of the other, by [`clearance`]), adds [`ambient`] motion and writes
 //! the poses. See `docs/synthesis.md`, "Performer".
 
 pub mod ambient;

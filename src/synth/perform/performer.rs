@@ -7,7 +7,7 @@ use glam::{Quat, Vec3};
 
 use super::ambient::Ambient;
 use super::channels::{ChannelDynamics, HandChannels};
-use super::clearance::{HandClearance, Zones};
+use super::clearance::{HandClearance, OtherHand, Zones};
 use super::continuity::ArmContinuity;
 use super::detour::{KeepOut, ShoulderReach};
 use super::feedforward::fed_reference;
@@ -26,11 +26,11 @@ use crate::synth::Side;
 use crate::synth::animation::{Animation, SynthWarning, TargetMark, WarningKind};
 use crate::synth::arm::limits::ELBOW_FLEXION;
 use crate::synth::arm::{ArmEnvironment, ArmPose, ArmRig};
-use crate::synth::head_zone::HeadZone;
+use crate::synth::head_zone::{HandAt, HeadZone};
+use crate::synth::palm_zone::{OtherPalm, PalmZone};
 use crate::synth::place::Placer;
 use crate::synth::place::hand_point::{PointRequest, place_hand_point_from};
 use crate::synth::rig::{RigError, arm_environment, arm_rig};
-use crate::synth::torso_zone::TorsoZone;
 
 /// Elbow flexion of the rest pose (radians, 25°): arms hanging with the forearms a little
 /// forward, hands relaxed in front of the thighs — the usual waiting posture of a signer
@@ -62,7 +62,9 @@ pub struct PerformerHand {
     /// The head as this hand keeps out of it (none: the body has no head solids).
     pub head: Option<HeadZone>,
     /// The torso proxy the hand keeps out of (its palm's capsule).
-    pub torso: Option<TorsoZone>,
+    pub torso: Option<PalmZone>,
+    /// The other hand's palm as this hand's keeps out of it (when this hand is dominant).
+    pub other_palm: OtherPalm,
 }
 
 /// A reusable performer for one avatar: the editor keeps one and calls
@@ -109,8 +111,9 @@ impl Performer {
                 head: HeadZone::new(avatar, side)?,
                 torso: environment
                     .torso
-                    .map(|torso| TorsoZone::new(avatar, side, torso))
+                    .map(|torso| PalmZone::new(avatar, side, torso))
                     .transpose()?,
+                other_palm: OtherPalm::new(avatar, side)?,
             })
         };
         Ok(Performer {
@@ -278,8 +281,29 @@ impl Performer {
                 place_hand_point_from(&self.hands[k].rig, &self.environment, request, None)
             }
         };
+        // The dominant hand keeps out of the other hand's palm.
+        let dominant = match options.dominant {
+            Side::Left => 0,
+            Side::Right => 1,
+        };
+        let other_placement = placement(1 - dominant);
+        let mut together: Vec<f32> = score
+            .marks
+            .iter()
+            .filter(|m| m.with_other_hand)
+            .map(|m| m.time)
+            .collect();
+        together.sort_by(f32::total_cmp);
+        together.dedup();
         let clearance: [HandClearance; 2] = [0, 1].map(|k| {
             let hand = &self.hands[k];
+            let other = (k == dominant).then(|| OtherHand {
+                palm: hand.other_palm.clone(),
+                timeline: score.hand(hand.side.opposite()),
+                together: &together,
+                chain: &self.hands[1 - k].chain,
+                solve: &other_placement,
+            });
             HandClearance::new(
                 Zones {
                     wrist: self.keep_out(k),
@@ -291,6 +315,7 @@ impl Performer {
                 &hand.chain,
                 score.hand(hand.side),
                 &target_times[k],
+                other,
                 placement(k),
             )
         });
@@ -300,7 +325,8 @@ impl Performer {
         let mut frames = Vec::with_capacity(frame_count);
         for frame in 0..frame_count {
             let t = frame as f32 / fps;
-            for (k, hand) in self.hands.iter().enumerate() {
+            for k in [1 - dominant, dominant] {
+                let hand = &self.hands[k];
                 let timeline = score.hand(hand.side);
                 let reference =
                     fed_reference(timeline, t, dynamics.lead + 0.5 / fps, dynamics.omega);
@@ -316,15 +342,10 @@ impl Performer {
                     travel[k] = 0.0;
                     continue;
                 }
-                let offset = hand.chain.pinned(&now.part, &now.shape);
-                let pinned = now.wrist + now.rotation * offset;
-                let planned = PointRequest {
-                    hand_point: offset,
-                    target: pinned,
-                    hand_rotation: now.rotation,
-                    swivel_offset: now.swivel_offset,
-                };
-                let (request, fresh) = clearance[k].place(t, planned, now.wrist, placement(k));
+                let planned = hand.chain.request(&now);
+                let other = last[1 - k].as_ref().map(|(arm, _)| HandAt::of(arm));
+                let (request, fresh) =
+                    clearance[k].place(t, planned, now.wrist, other.as_ref(), placement(k));
                 let next = target_times[k].partition_point(|&m| m <= t);
                 let until_target = target_times[k].get(next).map_or(f32::INFINITY, |m| m - t);
                 let arm = continuity[k].solve(
@@ -334,7 +355,7 @@ impl Performer {
                     fresh,
                     1.0 / fps,
                     until_target,
-                    |arm| clearance[k].push_arm(t, arm),
+                    |arm| clearance[k].push_arm(t, arm, other.as_ref()),
                 );
                 hand.joints.write(&arm, &now.shape.to_pose(), &mut pose);
                 travel[k] = last[k]

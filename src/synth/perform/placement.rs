@@ -32,6 +32,7 @@ fn goal(state: &HandState, place: bool) -> HandGoal {
             },
             wanted_distance: state.wanted_distance,
             label: state.label.clone(),
+            with_other_hand: state.with_other_hand,
         }),
         rotation: Some(state.rotation),
         shape: Some(ShapeVector::from_pose(&state.hand)),

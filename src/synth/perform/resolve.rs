@@ -34,6 +34,8 @@ pub struct LocalMark {
     pub wanted_distance: f32,
     /// Label.
     pub label: String,
+    /// Whether the place is against the other hand.
+    pub with_other_hand: bool,
     /// Symbols of the goal.
     pub span: Option<Span>,
 }
@@ -174,6 +176,7 @@ impl Resolver<'_> {
             rotation: None,
             wanted_distance: place.wanted_distance,
             label: format!("{} (brushed)", place.label),
+            with_other_hand: place.with_other_hand,
             span: note.span,
         };
         Node {
@@ -213,6 +216,7 @@ impl Resolver<'_> {
                     rotation: goal.rotation,
                     wanted_distance: place.wanted_distance,
                     label: place.label.clone(),
+                    with_other_hand: place.with_other_hand,
                     span: note.span,
                 };
                 (place.target - rotation * offset, Some(Box::new(mark)))

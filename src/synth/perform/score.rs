@@ -194,6 +194,7 @@ impl Builder<'_, '_> {
                     hand_rotation: mark.rotation,
                     wanted_distance: mark.wanted_distance,
                     label: mark.label,
+                    with_other_hand: mark.with_other_hand,
                 });
             }
             self.score.hands[index(side)].push(node, length);

@@ -84,6 +84,9 @@ pub(super) struct Aim {
     /// place near the body that is not a touch, and the first hand of a pair or a base
     /// (the other hand follows it, so the hands still meet). Not a hand on the other hand.
     pub movable: bool,
+    /// Whether the notation places the hand against the other hand: on it, or the two in a
+    /// constellation.
+    pub with_other_hand: bool,
     /// Whether the notation asks the hand to be close to the body there: moving the spot
     /// out then misses that contact.
     pub body_contact: bool,
@@ -329,6 +332,7 @@ impl Placer {
             contact,
             movable,
             body_contact,
+            with_other_hand,
         } = aim;
         let solve = |target: Vec3| self.solve_placed(side, part.point, target, rotation);
         let (mut swivel_offset, mut arm) = solve(spot.target);
@@ -416,6 +420,7 @@ impl Placer {
             swivel_offset,
             arm,
             frames,
+            with_other_hand,
         };
         report_misses(&state, contact, warnings);
         state

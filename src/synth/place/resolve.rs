@@ -689,6 +689,7 @@ fn place(
         ));
     }
     let (movable, body_contact) = movability(plan);
+    let with_other_hand = follows_other(plan) || matches!(plan, Plan::PairFirst(_));
     placer.finish_hand(
         side,
         config,
@@ -699,6 +700,7 @@ fn place(
             contact,
             movable,
             body_contact,
+            with_other_hand,
         },
         &mut cx.warnings,
     )

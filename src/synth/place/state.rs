@@ -72,6 +72,9 @@ pub struct HandState {
     pub arm: ArmPose,
     /// The posed hand's joint frames relative to the wrist (for sites on this hand).
     pub frames: HandFrames,
+    /// Whether the notation places the hand against the other hand (on it, or the two in a
+    /// constellation): the hands may meet there.
+    pub with_other_hand: bool,
 }
 
 impl HandState {
@@ -87,6 +90,7 @@ impl HandState {
             hand_rotation: Some(self.rotation),
             wanted_distance: self.wanted_distance,
             label: self.label.clone(),
+            with_other_hand: self.with_other_hand,
         }
     }
 

@@ -1,5 +1,5 @@
-//! The torso as the hand keeps out of it. The wrist keeps out of the torso proxy grown by
-//! the forearm's radius, and the notated hand part out of the proxy itself
+//! Capsules the palm keeps out of. The wrist keeps out of the torso proxy grown by the
+//! forearm's radius, and the notated hand part out of the proxy itself
 //! (`perform/clearance.rs`), but the palm between them did not: a fingertip part is a hand's
 //! length from the wrist, and a fist held in front of the wrist passed through the chest on
 //! the way between two places (NGT KAST, 44 mm) or down to rest across the body (TEL_5, 109
@@ -7,6 +7,14 @@
 //! the proxy too, with its target moments' allowances, pushed along the normal between the
 //! two capsules' closest points. Both are capsules, so each frame's check is one closest-point
 //! computation between two segments.
+//!
+//! The other hand's palm is such a capsule too, only it moves: two hands sent to one place
+//! (NGT WELKOM's both hands close at the left of the chest) or crossing on their ways
+//! (SCHRIJFTOLK, TOLK) went through each other, up to the two palms' whole thickness. So the
+//! dominant hand's palm keeps out of the other's as the other is posed in the same frame
+//! ([`OtherPalm`]), with the allowances of both hands' target moments: a notated contact
+//! between the hands is placed as the notation has it, and the hands part from it as they
+//! leave.
 
 use glam::Vec3;
 
@@ -17,61 +25,61 @@ use crate::metrics::capsule::closest_points_on_segments;
 use crate::synth::head_zone::{HandAt, PUSH_TOLERANCE};
 use crate::synth::rig::RigError;
 
-/// Rounds of "move out by what is still too deep" in [`TorsoZone::push_out`]: a move along
+/// Rounds of "move out by what is still too deep" in [`PalmZone::push_out`]: a move along
 /// the normal at the closest points takes the hand out by as much unless the closest point
 /// slides round the proxy's end; a second round corrects that.
 const PUSH_ROUNDS: usize = 2;
 
-/// The torso proxy and one hand's palm capsule.
+/// A capsule (the torso proxy, the other hand's palm) and one hand's palm capsule.
 #[derive(Clone, Debug, PartialEq)]
-pub struct TorsoZone {
-    torso: Capsule,
+pub struct PalmZone {
+    solid: Capsule,
     hand: HandAxis,
 }
 
-impl TorsoZone {
+impl PalmZone {
     /// The zone the hand on `side` of `avatar` keeps out of round `torso` (the proxy the
     /// arm's IK keeps clear of and the metrics measure the hand against).
-    pub fn new(avatar: &Avatar, side: Side, torso: Capsule) -> Result<TorsoZone, RigError> {
-        Ok(TorsoZone {
-            torso,
+    pub fn new(avatar: &Avatar, side: Side, torso: Capsule) -> Result<PalmZone, RigError> {
+        Ok(PalmZone {
+            solid: torso,
             hand: HandAxis::of(avatar, side)?,
         })
     }
 
-    /// How deep `hand` is in the torso (m; ≤ 0 apart: the gap) and the outward normal at
-    /// its deepest point.
+    /// How deep `hand` is in the solid (m; ≤ 0 apart: the gap) and the outward normal at
+    /// its deepest point (forward where the two axes cross).
     fn deepest(&self, hand: &HandAt) -> (f32, Vec3) {
         let palm = self.hand.capsule(hand.wrist, hand.rotation);
-        let closest = closest_points_on_segments(self.torso.a, self.torso.b, palm.a, palm.b);
+        let closest = closest_points_on_segments(self.solid.a, self.solid.b, palm.a, palm.b);
         let out = (closest.on_second - closest.on_first).normalize_or(Vec3::Z);
-        (self.torso.radius + palm.radius - closest.distance, out)
+        (self.solid.radius + palm.radius - closest.distance, out)
     }
 
     /// Whether every hand whose notated part is at `part`, `reach` (m) from its wrist, is
-    /// clear of the torso.
+    /// clear of the solid.
     pub fn out_of_reach(&self, part: Vec3, reach: f32) -> bool {
         let reach = reach + self.hand.knuckles.length() + self.hand.radius;
-        self.torso.point_distance(part) > reach
+        self.solid.point_distance(part) > reach
     }
 
-    /// How deep `hand` is in the torso (m; 0 when clear).
+    /// How deep `hand` is in the solid (m; 0 when clear).
     pub fn depth(&self, hand: &HandAt) -> f32 {
         self.deepest(hand).0.max(0.0)
     }
 
-    /// The torso's outward normal at the hand's deepest point.
+    /// The solid's outward normal at the hand's deepest point.
     pub fn outward(&self, hand: &HandAt) -> Vec3 {
         self.deepest(hand).1
     }
 
-    /// The move along `out` (a unit vector) that brings `hand` no deeper into the torso than
+    /// The move along `out` (a unit vector) that brings `hand` no deeper into the solid than
     /// `allowed` (m); zero when it is not deeper.
     pub fn push_out(&self, hand: &HandAt, out: Vec3, allowed: f32) -> Vec3 {
         hand.pushed_out(out, allowed, PUSH_ROUNDS, |at| self.depth(at))
     }
 
-    /// [`TorsoZone::push_out`] along the normal at the hand's deepest point, measured once
+    /// [`PalmZone::push_out`] along the normal at the hand's deepest point, measured once
     /// for a hand that is not too deep (every frame's usual case).
     pub fn push_radial(&self, hand: &HandAt, allowed: f32) -> Vec3 {
         let (depth, out) = self.deepest(hand);
@@ -79,6 +87,32 @@ impl TorsoZone {
             self.push_out(hand, out, allowed)
         } else {
             Vec3::ZERO
+        }
+    }
+}
+
+/// One hand's palm and the other's, as the first keeps out of the second wherever the other
+/// hand is.
+#[derive(Clone, Debug, PartialEq)]
+pub struct OtherPalm {
+    own: HandAxis,
+    other: HandAxis,
+}
+
+impl OtherPalm {
+    /// The zone of the hand on `side` of `avatar` round the palm of its other hand.
+    pub fn new(avatar: &Avatar, side: Side) -> Result<OtherPalm, RigError> {
+        Ok(OtherPalm {
+            own: HandAxis::of(avatar, side)?,
+            other: HandAxis::of(avatar, side.opposite())?,
+        })
+    }
+
+    /// The zone round the other hand's palm where `other` holds it.
+    pub fn at(&self, other: &HandAt) -> PalmZone {
+        PalmZone {
+            solid: self.other.capsule(other.wrist, other.rotation),
+            hand: self.own,
         }
     }
 }
@@ -93,7 +127,7 @@ mod tests {
     fn a_palm_in_the_chest_is_moved_out_to_the_allowed_depth() {
         let avatar = default_avatar();
         let torso = Capsule::new(Vec3::new(0.0, 1.0, 0.0), Vec3::new(0.0, 1.4, 0.0), 0.12);
-        let zone = TorsoZone::new(&avatar, Side::Right, torso).unwrap();
+        let zone = PalmZone::new(&avatar, Side::Right, torso).unwrap();
         // A hand pointing down in front of the chest, its palm's capsule 20 mm into it.
         let wrist = Vec3::new(0.0, 1.3, 0.12 + zone.hand.radius - 0.02);
         let hand = HandAt {
