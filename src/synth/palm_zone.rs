@@ -108,6 +108,17 @@ impl OtherPalm {
         })
     }
 
+    /// Whether the two palms, held at `own` and `other`, are too far apart to touch: their
+    /// wrists farther apart than both palms' lengths and radii (every frame of a one-handed
+    /// sign asks, so it is answered without the capsules).
+    pub fn far_apart(&self, own: &HandAt, other: &HandAt) -> bool {
+        let reach = self.own.knuckles.length()
+            + self.other.knuckles.length()
+            + self.own.radius
+            + self.other.radius;
+        own.wrist.distance_squared(other.wrist) > reach * reach
+    }
+
     /// The zone round the other hand's palm where `other` holds it.
     pub fn at(&self, other: &HandAt) -> PalmZone {
         PalmZone {
@@ -152,5 +163,28 @@ mod tests {
         assert_eq!(zone.push_out(&hand, out, 0.03), Vec3::ZERO);
         assert!(zone.out_of_reach(Vec3::new(0.0, 1.3, 0.6), 0.1));
         assert!(!zone.out_of_reach(wrist, 0.1));
+    }
+
+    #[test]
+    fn the_other_palm_pushes_only_a_hand_near_enough_to_touch_it() {
+        let avatar = default_avatar();
+        let palms = OtherPalm::new(&avatar, Side::Right).unwrap();
+        let at = |x: f32| HandAt {
+            wrist: Vec3::new(x, 1.2, 0.3),
+            rotation: Quat::IDENTITY,
+        };
+        assert!(palms.far_apart(&at(-0.4), &at(0.4)));
+        assert!(!palms.far_apart(&at(0.0), &at(0.01)));
+        // Side by side, 1 cm apart at the wrists: the palms overlap, and the push leaves
+        // them just touching.
+        let zone = palms.at(&at(0.0));
+        let depth = zone.depth(&at(0.01));
+        assert!(depth > 0.005, "{depth}");
+        let push = zone.push_radial(&at(0.01), 0.0);
+        let moved = HandAt {
+            wrist: at(0.01).wrist + push,
+            ..at(0.01)
+        };
+        assert!(zone.depth(&moved) < 1e-3, "{}", zone.depth(&moved));
     }
 }

@@ -277,8 +277,10 @@ impl Clearance<OtherPalm> {
     /// depth allowed at `t` (zero without the other hand or when it is not deeper).
     pub fn push_from(&self, t: f32, hand: &HandAt, other: &HandAt) -> Vec3 {
         match &self.keep_out {
-            Some(palm) => self.push_out_of(&palm.at(other), t, hand),
-            None => Vec3::ZERO,
+            Some(palm) if !palm.far_apart(hand, other) => {
+                self.push_out_of(&palm.at(other), t, hand)
+            }
+            _ => Vec3::ZERO,
         }
     }
 }
