@@ -28,7 +28,9 @@
 //! the same allowances, pushed along the head's normal at the hand, and its palm out of the
 //! torso proxy (`synth::palm_zone`): the wrist and the part were kept out, the fist between
 //! them was not. The dominant hand's palm also keeps out of the other hand's palm as that is
-//! posed in the same frame, with the allowances of both hands' target moments.
+//! shown in the same frame, with allowances only at the moments the notation puts the hands
+//! together; its way round the other hand is planned ahead by `apart.rs`, and the frame's
+//! push takes out what the plan leaves.
 
 use std::cell::OnceCell;
 

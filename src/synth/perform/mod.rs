@@ -7,11 +7,14 @@
 //! targets through the hand's [`hand_point`] kinematics); [`score`] lays the signs out on
 //! both hands' [`timeline`]s, blending each into the next, from rest to rest; the
 //! [`performer`] drives the [`channels`] (damped controllers following the references read
-//! ahead by their lag), solves the arms by IK every frame (the wrist kept out of the torso and
-//! neck, the hand out of the head, the dominant hand out of the other, by [`clearance`]), adds [`ambient`] motion and writes
+//! ahead by their lag), solves the arms by IK every frame, one [`hand_run`] per hand, the
+//! other hand first (the wrist kept out of the torso and neck, the hand out of the head, the
+//! dominant hand out of the other, by [`clearance`], its way round the other planned by
+//! [`apart`]), adds [`ambient`] motion and writes
 //! the poses. See `docs/synthesis.md`, "Performer".
 
 pub mod ambient;
+pub mod apart;
 pub mod channels;
 pub mod clearance;
 pub mod continuity;
@@ -20,6 +23,7 @@ pub mod detour;
 pub mod feedforward;
 pub mod goal;
 pub mod hand_point;
+pub mod hand_run;
 pub mod local_motion;
 pub mod options;
 pub mod path;

@@ -6,13 +6,13 @@
 use glam::{Quat, Vec3};
 
 use super::ambient::Ambient;
-use super::channels::{ChannelDynamics, HandChannels};
+use super::apart::Apart;
+use super::channels::ChannelDynamics;
 use super::clearance::{HandClearance, OtherHand, Zones};
-use super::continuity::ArmContinuity;
 use super::detour::{KeepOut, ShoulderReach};
-use super::feedforward::fed_reference;
 use super::goal::PostureSource;
 use super::hand_point::HandChain;
+use super::hand_run::{HandRun, RunContext, channel_course};
 use super::options::{PerformOptions, SignInput};
 use super::pose_writer::ArmJoints;
 use super::reference::HandRef;
@@ -242,10 +242,6 @@ impl Performer {
         let ambient = options
             .ambient
             .then(|| Ambient::new(&self.avatar, options.seed));
-        let mut channels = [
-            HandChannels::at(&self.hands[0].rest),
-            HandChannels::at(&self.hands[1].rest),
-        ];
         let mut marks: Vec<(usize, usize)> = score
             .marks
             .iter()
@@ -261,8 +257,6 @@ impl Performer {
         let mut next_mark = 0;
         let mut warnings = Vec::new();
         let mut pose = Pose::rest(&self.avatar.skeleton);
-        let mut last: [Option<(ArmPose, HandRef)>; 2] = [None, None];
-        let mut continuity = [ArmContinuity::default(), ArmContinuity::default()];
         // Each hand's target moments in time order: cross-fades end before them.
         let target_times: [Vec<f32>; 2] = [Side::Left, Side::Right].map(|side| {
             let mut times: Vec<f32> = score
@@ -319,62 +313,90 @@ impl Performer {
                 placement(k),
             )
         });
-        // How far each hand's wrist moved into this frame (m): a hand passing a target
-        // quickly can only be sampled within half of that of it.
-        let mut travel = [0.0f32; 2];
+        let courses = [0, 1].map(|k| {
+            let hand = &self.hands[k];
+            channel_course(
+                &hand.rest,
+                score.hand(hand.side),
+                &dynamics,
+                fps,
+                frame_count,
+            )
+        });
+        let runs = [0, 1].map(|k| {
+            HandRun::new(RunContext {
+                hand: &self.hands[k],
+                environment: &self.environment,
+                clearance: &clearance[k],
+                targets: &target_times[k],
+                fps,
+            })
+        });
+        let [left, right] = runs;
+        let (mut other_run, mut dominant_run) = if dominant == 1 {
+            (left, right)
+        } else {
+            (right, left)
+        };
+        // The other hand first, through every frame: the dominant one keeps apart from it as
+        // it is shown.
+        let other_frames: Vec<OtherFrame> = courses[1 - dominant]
+            .iter()
+            .enumerate()
+            .map(|(frame, now)| {
+                let solved = other_run.step(frame, now, None, Vec3::ZERO);
+                OtherFrame {
+                    solved,
+                    shown: other_run.shown().cloned(),
+                    travel: other_run.travel(),
+                }
+            })
+            .collect();
+        let other_shown: Vec<Option<HandAt>> = other_frames
+            .iter()
+            .map(|f| f.shown.as_ref().map(|(arm, _)| HandAt::of(arm)))
+            .collect();
+        let apart = Apart::plan(
+            &clearance[dominant],
+            &courses[dominant],
+            &other_shown,
+            &together,
+            fps,
+        );
         let mut frames = Vec::with_capacity(frame_count);
-        for frame in 0..frame_count {
+        for (frame, other) in other_frames.iter().enumerate() {
             let t = frame as f32 / fps;
-            for k in [1 - dominant, dominant] {
-                let hand = &self.hands[k];
-                let timeline = score.hand(hand.side);
-                let reference =
-                    fed_reference(timeline, t, dynamics.lead + 0.5 / fps, dynamics.omega);
-                if frame > 0 {
-                    channels[k].step(&reference, &dynamics);
-                }
-                let now = channels[k].current(&reference);
-                if let Some((_, before)) = &last[k]
-                    && unchanged(before, &now)
-                    && !continuity[k].fading()
-                {
-                    // A hand at rest or holding still: last frame's arm is this frame's.
-                    travel[k] = 0.0;
-                    continue;
-                }
-                let planned = hand.chain.request(&now);
-                let other = last[1 - k].as_ref().map(|(arm, _)| HandAt::of(arm));
-                let (request, fresh) =
-                    clearance[k].place(t, planned, now.wrist, other.as_ref(), placement(k));
-                let next = target_times[k].partition_point(|&m| m <= t);
-                let until_target = target_times[k].get(next).map_or(f32::INFINITY, |m| m - t);
-                let arm = continuity[k].solve(
-                    &hand.rig,
-                    &self.environment,
-                    &request,
-                    fresh,
-                    1.0 / fps,
-                    until_target,
-                    |arm| clearance[k].push_arm(t, arm, other.as_ref()),
-                );
-                hand.joints.write(&arm, &now.shape.to_pose(), &mut pose);
-                travel[k] = last[k]
-                    .as_ref()
-                    .map_or(0.0, |(before, _)| before.wrist.distance(arm.wrist));
-                last[k] = Some((arm, now));
+            if other.solved
+                && let Some((arm, now)) = &other.shown
+            {
+                self.hands[1 - dominant]
+                    .joints
+                    .write(arm, &now.shape.to_pose(), &mut pose);
+            }
+            let now = &courses[dominant][frame];
+            if dominant_run.step(frame, now, other_shown[frame].as_ref(), apart.at(frame))
+                && let Some((arm, now)) = dominant_run.shown()
+            {
+                self.hands[dominant]
+                    .joints
+                    .write(arm, &now.shape.to_pose(), &mut pose);
             }
             while next_mark < marks.len() && marks[next_mark].0 == frame {
                 let mark = &score.marks[marks[next_mark].1];
                 let k = if mark.side == Side::Left { 0 } else { 1 };
-                if let Some((arm, now)) = &last[k] {
+                let (shown, travel) = if k == dominant {
+                    (dominant_run.shown(), dominant_run.travel())
+                } else {
+                    (other.shown.as_ref(), other.travel)
+                };
+                if let Some((arm, now)) = shown {
                     let part = super::goal::HandPart {
                         joint: mark.hand_joint,
                         offset: mark.hand_offset,
                     };
                     let offset = self.hands[k].chain.point(&part, &now.shape);
                     let span = score.mark_spans.get(marks[next_mark].1).copied().flatten();
-                    let sampling = 0.5 * travel[k];
-                    check_mark(mark, span, arm, offset, sampling, t, &mut warnings);
+                    check_mark(mark, span, arm, offset, 0.5 * travel, t, &mut warnings);
                 }
                 next_mark += 1;
             }
@@ -396,23 +418,12 @@ impl Performer {
     }
 }
 
-/// Below this change of any channel between frames (m, radians) a hand counts as still and
-/// its arm is not solved again: 1 µm, far below anything visible.
-const STILL: f32 = 1e-6;
-
-/// Whether a hand's state is the same as last frame's.
-fn unchanged(before: &HandRef, now: &HandRef) -> bool {
-    before.part.pins_same(&now.part)
-        && (before.swivel_offset - now.swivel_offset).abs() < STILL
-        && before.wrist.distance(now.wrist) < STILL
-        && (before.rotation.abs_diff_eq(now.rotation, STILL)
-            || before.rotation.abs_diff_eq(-now.rotation, STILL))
-        && before
-            .shape
-            .0
-            .iter()
-            .zip(now.shape.0)
-            .all(|(a, b)| (a - b).abs() < STILL)
+/// The other hand at one frame, as its run left it.
+struct OtherFrame {
+    /// Whether its arm was solved at this frame (else it is the frame before's).
+    solved: bool,
+    shown: Option<(ArmPose, HandRef)>,
+    travel: f32,
 }
 
 /// The animation of an avatar that cannot perform: its rest pose, and why.
