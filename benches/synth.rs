@@ -126,7 +126,8 @@ fn bench(c: &mut Criterion) {
     );
 }
 
-/// The performer on a typical sign and on a sign at the face, from HamNoSys text to frames,
+/// The performer on a typical sign, a sign at the face and a two-handed sign whose hands
+/// meet, from HamNoSys text to frames,
 /// with a `Performer` kept between runs as the editor keeps it (its placer's handshape cache
 /// warm); and sampling the animation between frames, as the preview does every display frame.
 fn bench_perform(c: &mut Criterion) {
@@ -138,6 +139,10 @@ fn bench_perform(c: &mut Criterion) {
     // An index finger up at the nose moving down past the mouth and chin: every frame near
     // the head, so the hand's keep-out of the head's solids is measured, not its early out.
     let at_face = from_names("hamfinger2,hamextfingeru,hampalml,hamnose,hamtouch,hammoved").text;
+    // Both flat hands moving toward each other at the chest: they would meet, so the
+    // dominant hand keeps apart from the other (both hands run, the move away planned).
+    let hands_meet =
+        from_names("hamsymmlr,hamflathand,hamextfingeruo,hampalmd,hamchest,hammovel").text;
     let options = PerformOptions::default();
     let mut performer = Performer::new(&avatar).expect("the built-in avatar performs");
     for (name, text) in [
@@ -148,6 +153,10 @@ fn bench_perform(c: &mut Criterion) {
         (
             "perform a sign at the face (head keep-out, 30 fps)",
             &at_face,
+        ),
+        (
+            "perform a two-handed sign whose hands meet (the other palm kept out, 30 fps)",
+            &hands_meet,
         ),
     ] {
         c.bench_function(name, |b| {
