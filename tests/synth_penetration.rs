@@ -17,12 +17,17 @@ use signloom::synth::perform::{PerformOptions, Performer};
 /// The deepest overlap of `pair` over the NGT sign `gloss` (its first sign) on every built-in
 /// avatar (m), with the avatar's name.
 fn deepest(gloss: &str, pair: BodyPair) -> Vec<(String, f32)> {
+    deepest_with(gloss, pair, &still())
+}
+
+/// [`deepest`], performed with `options`.
+fn deepest_with(gloss: &str, pair: BodyPair, options: &PerformOptions) -> Vec<(String, f32)> {
     let sign = ngt(gloss).remove(0);
     avatars()
         .iter()
         .map(|avatar| {
             let mut performer = Performer::new(avatar).expect("built-in avatar");
-            let animation = performer.perform(std::slice::from_ref(&sign), &still());
+            let animation = performer.perform(std::slice::from_ref(&sign), options);
             let metrics = report(&animation, avatar).expect("metrics");
             let depth = metrics
                 .penetrations
@@ -248,6 +253,25 @@ fn the_hands_keep_out_of_each_other_where_the_notation_does_not_join_them() {
         ],
         |_| BodyPair::HandHand,
     );
+}
+
+/// A left-handed signer's dominant hand is the left one, which then keeps out of the right
+/// hand's palm (the hands are run the other way round).
+#[test]
+fn a_left_handed_signer_keeps_the_hands_apart_too() {
+    let options = PerformOptions {
+        dominant: Side::Left,
+        ..still()
+    };
+    for gloss in ["WELKOM", "KOFFER"] {
+        for (avatar, depth) in deepest_with(gloss, BodyPair::HandHand, &options) {
+            assert!(
+                depth <= PENETRATION_TOLERANCE,
+                "{gloss} left-handed on {avatar}: the hands {:.1} mm deep",
+                depth * 1e3
+            );
+        }
+    }
 }
 
 #[test]
