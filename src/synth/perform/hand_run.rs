@@ -15,7 +15,6 @@ use super::reference::HandRef;
 use super::timeline::HandTimeline;
 use crate::synth::arm::{ArmEnvironment, ArmPose};
 use crate::synth::head_zone::HandAt;
-use crate::synth::place::hand_point::place_hand_point_from;
 
 /// Below this change of any channel between frames (m, radians) a hand counts as still and
 /// its arm is not solved again: 1 µm, far below anything visible.
@@ -110,7 +109,7 @@ impl<'a> HandRun<'a> {
             return false;
         }
         let hand = cx.hand;
-        let solve = |request: &_| place_hand_point_from(&hand.rig, cx.environment, request, None);
+        let solve = |request: &_| hand.place_cold(cx.environment, request);
         let mut planned = hand.chain.request(now);
         planned.target += apart;
         let (request, fresh) = cx

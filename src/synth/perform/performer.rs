@@ -67,6 +67,14 @@ pub struct PerformerHand {
     pub other_palm: OtherPalm,
 }
 
+impl PerformerHand {
+    /// The hand's point solve, cold (no warm start): what the clearance measures target
+    /// moments with and what each frame shows before the cross-fade.
+    pub fn place_cold(&self, environment: &ArmEnvironment, request: &PointRequest) -> ArmPose {
+        place_hand_point_from(&self.rig, environment, request, None)
+    }
+}
+
 /// A reusable performer for one avatar: the editor keeps one and calls
 /// [`Performer::perform`] on every edit.
 pub struct Performer {
@@ -268,12 +276,8 @@ impl Performer {
             times.sort_by(f32::total_cmp);
             times
         });
-        // Hand `k`'s point solve, cold: what the clearance measures targets with and what each
-        // frame shows before the cross-fade.
         let placement = |k: usize| {
-            move |request: &PointRequest| {
-                place_hand_point_from(&self.hands[k].rig, &self.environment, request, None)
-            }
+            move |request: &PointRequest| self.hands[k].place_cold(&self.environment, request)
         };
         // The dominant hand keeps out of the other hand's palm.
         let dominant = match options.dominant {
