@@ -339,10 +339,18 @@ pub struct OtherHand<'a> {
     /// The moments the notation puts the hands together (either hand on the other, or the
     /// two in a constellation): only there may the palms meet.
     pub together: &'a [f32],
-    /// Its joints, whose notated part its plan pins.
-    pub chain: &'a HandChain,
-    /// Its cold point solve.
-    pub solve: &'a dyn Fn(&PointRequest) -> ArmPose,
+    /// Where it is shown in each frame (none: not yet posed), at `fps`.
+    pub shown: &'a [Option<HandAt>],
+    pub fps: f32,
+}
+
+impl OtherHand<'_> {
+    /// Where it is shown in the frame nearest `t`.
+    fn shown_at(&self, t: f32) -> Option<HandAt> {
+        let frame = (t * self.fps).round().max(0.0) as usize;
+        let last = self.shown.len().checked_sub(1)?;
+        self.shown[frame.min(last)]
+    }
 }
 
 /// One hand's clearances: the wrist out of the zones its end of the forearm needs around
@@ -409,9 +417,9 @@ impl HandClearance {
         let wrist_depth = |zone: &KeepOut, target: &TargetMoment| depth_at(zone, target, &solved);
         let hand_depth = |zone: &HeadZone, target: &TargetMoment| depth_at(zone, target, &solved);
         let palm_depth = |zone: &PalmZone, target: &TargetMoment| depth_at(zone, target, &solved);
-        // Against the other hand as planned at a moment and as its cold solve shows it (a
-        // hand that cannot turn as planned turns about its notated part): a contact between
-        // the hands is placed as planned, whichever way the other hand's wrist lets it turn.
+        // Against the other hand as planned at a moment and as it is shown there (a hand
+        // that cannot turn as planned turns about its notated part): a contact between the
+        // hands is placed as planned, whichever way the other hand's wrist lets it turn.
         let between_palms = |palm: &OtherPalm, target: &TargetMoment| {
             other.as_ref().map_or(0.0, |other| {
                 let reference = other.timeline.eval(target.time);
@@ -419,12 +427,10 @@ impl HandClearance {
                     wrist: reference.wrist,
                     rotation: reference.rotation,
                 };
-                let shown = HandAt::of(&(other.solve)(&other.chain.request(&reference)));
-                depth_at(&palm.at(&planned), target, &solved).max(depth_at(
-                    &palm.at(&shown),
-                    target,
-                    &solved,
-                ))
+                let as_shown = other
+                    .shown_at(target.time)
+                    .map_or(0.0, |shown| depth_at(&palm.at(&shown), target, &solved));
+                depth_at(&palm.at(&planned), target, &solved).max(as_shown)
             })
         };
         HandClearance {

@@ -284,7 +284,6 @@ impl Performer {
             Side::Left => 0,
             Side::Right => 1,
         };
-        let other_placement = placement(1 - dominant);
         let mut together: Vec<f32> = score
             .marks
             .iter()
@@ -293,15 +292,8 @@ impl Performer {
             .collect();
         together.sort_by(f32::total_cmp);
         together.dedup();
-        let clearance: [HandClearance; 2] = [0, 1].map(|k| {
+        let clearance = |k: usize, other: Option<OtherHand>| {
             let hand = &self.hands[k];
-            let other = (k == dominant).then(|| OtherHand {
-                palm: hand.other_palm.clone(),
-                timeline: score.hand(hand.side.opposite()),
-                together: &together,
-                chain: &self.hands[1 - k].chain,
-                solve: &other_placement,
-            });
             HandClearance::new(
                 Zones {
                     wrist: self.keep_out(k),
@@ -316,7 +308,7 @@ impl Performer {
                 other,
                 placement(k),
             )
-        });
+        };
         let courses = [0, 1].map(|k| {
             let hand = &self.hands[k];
             channel_course(
@@ -327,23 +319,19 @@ impl Performer {
                 frame_count,
             )
         });
-        let runs = [0, 1].map(|k| {
+        let run = |k: usize, clearance| {
             HandRun::new(RunContext {
                 hand: &self.hands[k],
                 environment: &self.environment,
-                clearance: &clearance[k],
+                clearance,
                 targets: &target_times[k],
                 fps,
             })
-        });
-        let [left, right] = runs;
-        let (mut other_run, mut dominant_run) = if dominant == 1 {
-            (left, right)
-        } else {
-            (right, left)
         };
         // The other hand first, through every frame: the dominant one keeps apart from it as
         // it is shown.
+        let other_clearance = clearance(1 - dominant, None);
+        let mut other_run = run(1 - dominant, &other_clearance);
         let other_frames: Vec<OtherFrame> = courses[1 - dominant]
             .iter()
             .enumerate()
@@ -360,8 +348,19 @@ impl Performer {
             .iter()
             .map(|f| f.shown.as_ref().map(|(arm, _)| HandAt::of(arm)))
             .collect();
+        let dominant_clearance = clearance(
+            dominant,
+            Some(OtherHand {
+                palm: self.hands[dominant].other_palm.clone(),
+                timeline: score.hand(self.hands[1 - dominant].side),
+                together: &together,
+                shown: &other_shown,
+                fps,
+            }),
+        );
+        let mut dominant_run = run(dominant, &dominant_clearance);
         let apart = Apart::plan(
-            &clearance[dominant],
+            &dominant_clearance,
             &courses[dominant],
             &other_shown,
             &together,
